@@ -1,0 +1,1 @@
+//! The Magic Formula curve itself (section 4.3.1).

@@ -1,0 +1,15 @@
+//! tyrekit-core: the semi-empirical tyre models of Pacejka, *Tire and Vehicle Dynamics* (3rd ed.), chapter 4.
+//!
+//! Pure Rust with no Python dependency, so that C, WASM and FMU callers get the same numbers as Python.
+//! Axes are ISO-W (TYDEX W-axis, contact point), units SI, throughout.
+
+pub mod curve;
+pub mod mf;
+pub mod params;
+pub mod tir;
+pub mod tyre;
+pub mod units;
+
+pub use mf::{Input, Model, Options, Output};
+pub use params::Params;
+pub use tyre::Tyre;

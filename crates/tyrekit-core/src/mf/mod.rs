@@ -1,0 +1,101 @@
+//! Magic Formula 6.1.2 steady-state model (Pacejka 2012, section 4.3.2, (4.E1)-(4.E78)) with the
+//! outputs beyond the seed that MF-Tyre reports (NOTES.md section 4).
+//!
+//! Inputs and outputs are ISO-W (TYDEX W-axis) at the contact point, SI units.
+
+mod aligning;
+mod evaluate;
+mod inputs;
+mod lateral;
+mod longitudinal;
+mod overturning;
+mod rolling;
+mod turn_slip;
+pub mod variant;
+mod vertical;
+
+pub use evaluate::{evaluate, evaluate_batch, BatchInput, EvalError, Model};
+pub use variant::{CamberInput, Options, SlipAngleInput, Variant};
+
+/// One operating point, ISO-W contact-point axes, SI units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Input {
+    /// Normal load F_z [N] (>= 0; negative is treated as 0, wheel lift-off).
+    pub fz: f64,
+    /// Longitudinal slip kappa = -V_sx/|V_x| [-] (4.E5).
+    pub kappa: f64,
+    /// Slip angle alpha [rad] (tan alpha = V_sy/|V_x| in ISO-W).
+    pub alpha: f64,
+    /// Inclination (camber) angle gamma [rad].
+    pub gamma: f64,
+    /// Turn slip phi_t [1/m] (4.75).
+    pub phit: f64,
+    /// Forward speed of the wheel centre V_x [m/s].
+    pub vx: f64,
+    /// Inflation pressure p_i [Pa].
+    pub p: f64,
+    /// Wheel spin rate Omega [rad/s]; `None` estimates it from (1 + kappa) V_x / R_e.
+    pub omega: Option<f64>,
+}
+
+macro_rules! outputs {
+    ($( $field:ident, $name:literal, $unit:literal, $doc:literal; )*) => {
+        /// Everything one evaluation gives, in MFeval's column order without iKya.
+        #[repr(C)]
+        #[derive(Debug, Clone, Copy, PartialEq, Default)]
+        pub struct Output {
+            $( #[doc = concat!($doc, " [", $unit, "]")] pub $field: f64, )*
+        }
+
+        /// Names of the [`Output`] fields, in order.
+        pub const OUTPUT_NAMES: &[&str] = &[$( $name, )*];
+        /// Units of the [`Output`] fields, in order.
+        pub const OUTPUT_UNITS: &[&str] = &[$( $unit, )*];
+        /// Number of [`Output`] fields.
+        pub const N_OUTPUTS: usize = OUTPUT_NAMES.len();
+
+        impl Output {
+            /// The fields in [`OUTPUT_NAMES`] order.
+            pub fn to_array(&self) -> [f64; N_OUTPUTS] {
+                [$( self.$field, )*]
+            }
+
+            /// Every field NaN: the answer for a point whose inputs are not numbers.
+            pub fn nan() -> Self {
+                Output { $( $field: f64::NAN, )* }
+            }
+        }
+    };
+}
+
+outputs! {
+    fx, "fx", "N", "longitudinal force F_x";
+    fy, "fy", "N", "lateral force F_y";
+    fz, "fz", "N", "normal load F_z (the input, >= 0)";
+    mx, "mx", "N m", "overturning couple M_x";
+    my, "my", "N m", "rolling resistance moment M_y";
+    mz, "mz", "N m", "aligning torque M_z";
+    kappa, "kappa", "-", "longitudinal slip used (after low-speed scaling)";
+    alpha, "alpha", "rad", "slip angle (the input)";
+    gamma, "gamma", "rad", "inclination angle (the input)";
+    phit, "phit", "1/m", "turn slip used";
+    vx, "vx", "m/s", "forward speed";
+    p, "p", "Pa", "inflation pressure used";
+    re, "re", "m", "effective rolling radius R_e";
+    rho, "rho", "m", "radial deflection rho_z";
+    two_a, "two_a", "m", "contact patch length 2a";
+    t, "t", "m", "pneumatic trail t";
+    mux, "mux", "-", "longitudinal friction coefficient mu_x";
+    muy, "muy", "-", "lateral friction coefficient mu_y";
+    omega, "omega", "rad/s", "wheel spin rate";
+    rl, "rl", "m", "loaded radius R_l";
+    two_b, "two_b", "m", "contact patch width 2b";
+    mzr, "mzr", "N m", "residual aligning torque M_zr";
+    cx, "cx", "N/m", "longitudinal carcass stiffness";
+    cy, "cy", "N/m", "lateral carcass stiffness";
+    cz, "cz", "N/m", "vertical stiffness";
+    kya, "kya", "N/rad", "cornering stiffness K_y_alpha";
+    sigmax, "sigmax", "m", "longitudinal relaxation length";
+    sigmay, "sigmay", "m", "lateral relaxation length";
+    kxk, "kxk", "N", "longitudinal slip stiffness K_x_kappa";
+}

@@ -1,0 +1,145 @@
+//! Evaluation options, and the one place where the `book` and `mf-tyre` equation variants differ.
+//!
+//! The `mf-tyre` variant is the equation set TNO's MF-Tyre 6.1.2 solver uses (as reproduced by MFeval 4.0,
+//! NOTES.md section 3); `book` is the seed's printed set with the errata of NOTES.md section 1 applied.
+//! Every difference of NOTES.md table 3.10 that the engine implements is a field of [`Forms`], built in
+//! [`Forms::of`]; the equations branch on those fields and nowhere else on the variant.
+
+/// Which equation set to evaluate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Variant {
+    /// The forms of TNO's MF-Tyre 6.1.2 solver, which real `.tir` files were fitted with (NOTES.md section 3).
+    #[default]
+    MfTyre,
+    /// The seed's printed equations (4.E1)-(4.E78), errata of NOTES.md section 1 applied.
+    Book,
+}
+
+/// How the slip-angle input enters the equations as alpha*.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SlipAngleInput {
+    /// alpha* = alpha, as TNO's solver does.
+    #[default]
+    Angle,
+    /// alpha* = tan(alpha) sgn(V_x), (4.E3).
+    Tangent,
+}
+
+/// How the camber input enters the equations as gamma*.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum CamberInput {
+    /// gamma* = gamma, as TNO's solver does.
+    #[default]
+    Angle,
+    /// gamma* = sin(gamma), (4.E4).
+    Sine,
+}
+
+/// Named evaluation settings.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Options {
+    /// Equation variant.
+    pub variant: Variant,
+    /// Slip-angle input form.
+    pub slip_angle: SlipAngleInput,
+    /// Camber input form.
+    pub camber: CamberInput,
+    /// Clip inputs to the file's ranges and use the low-speed model below VXLOW (NOTES.md section 5).
+    pub limits: bool,
+    /// Turn-slip extension of section 4.3.3 (the zeta factors); off means every zeta is 1.
+    pub turn_slip: bool,
+}
+
+impl Default for Options {
+    /// MF-Tyre forms, alpha* = alpha, gamma* = gamma, limits on, no turn slip: MFeval's mode 111.
+    fn default() -> Self {
+        Options {
+            variant: Variant::MfTyre,
+            slip_angle: SlipAngleInput::Angle,
+            camber: CamberInput::Angle,
+            limits: true,
+            turn_slip: false,
+        }
+    }
+}
+
+impl Options {
+    /// The seed as printed: book forms with alpha* = tan(alpha) sgn(V_x) (4.E3) and gamma* = sin(gamma) (4.E4),
+    /// no limit checks.
+    pub fn book() -> Self {
+        Options {
+            variant: Variant::Book,
+            slip_angle: SlipAngleInput::Tangent,
+            camber: CamberInput::Sine,
+            limits: false,
+            turn_slip: false,
+        }
+    }
+}
+
+/// The equation forms of one variant: every book / mf-tyre difference the engine implements.
+/// Numbers in brackets are the items of NOTES.md table 3.10.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Forms {
+    /// [1] A_mu of (4.E8): 10 (book suggestion) or 1 (MF-Tyre, so lambda' = lambda*).
+    pub a_mu: f64,
+    /// [2] lambda_muV of (4.E7) is read (book) or taken as 0 (MF-Tyre ignores LMUV).
+    pub use_lmuv: bool,
+    /// [4] epsilon_V of (4.E6a): 0.1 (book) or 1e-6 (MF-Tyre).
+    pub eps_v: f64,
+    /// [6, 14] Backward running: the book puts sgn V_cx into alpha* (4.E3), D_t0 (4.E42) and D_r (4.E47);
+    /// MF-Tyre instead negates F_x0 (and F_y0 when alpha* = tan alpha sgn V_x) and drops sgn V_x from D_t.
+    pub book_reverse: bool,
+    /// [9] B_t camber factor: (1 + q_Bz5|g*| + q_Bz6 g*^2)/lambda'_muy (book 4.E40) or
+    /// (1 + q_Bz4 g + q_Bz5|g|)/lambda*_muy (MF-Tyre, Besselink et al. 2010 A58).
+    pub book_bt: bool,
+    /// [10] D_t camber factor: (1 + q_Dz3|g*| + q_Dz4 g*^2) (book 4.E43) or (1 + q_Dz3 g + q_Dz4 g^2) (MF-Tyre).
+    pub book_dt: bool,
+    /// [11] Trail t times LFZO (MF-Tyre) or not (book 4.E73).
+    pub trail_lfzo: bool,
+    /// [12] D_r with cos'alpha (book 4.E47) or cos(alpha*) (MF-Tyre).
+    pub dr_cos_prime: bool,
+    /// [13] M_zr of (4.E75) with the factor cos'alpha (book) or without (MF-Tyre).
+    pub mzr_cos_prime: bool,
+    /// [14] alpha_eq = sqrt(a^2 + (Kx/Ky)^2 k^2) sgn a (book 4.E77-78) or
+    /// arctan(sqrt(tan^2 a + (Kx/Ky)^2 k^2)) sgn a (MF-Tyre, Besselink et al. 2010 A54-55).
+    pub book_alpha_eq: bool,
+    /// [15] s of (4.E76): F_y/F'_zo and gamma* (book) or F_y/F_zo and gamma (MF-Tyre).
+    pub book_s: bool,
+    /// [16] F'_y of (4.E74): G_ykappa and F_y0 both at gamma = 0 (book) or G_ykappa at the actual gamma* (MF-Tyre).
+    pub book_fy_prime: bool,
+    /// [17] M_x: (4.E69) as printed (book) or with q_sx12..14 and the F_z taper below FZMIN (MF-Tyre).
+    pub book_mx: bool,
+    /// [18] M_y: (4.E70) with F_z R_o (book) or -F_zo R_o, reverse and low-speed handling (MF-Tyre).
+    pub book_my: bool,
+    /// [19] (4.E68) with the camber term q_Fz3 gamma^2 (book) or without (MF-Tyre 6.1).
+    pub fz_camber_term: bool,
+    /// [23] Camber symbol in mu_x, D_t, B_t, s, M_x, M_y, K_zgr0: gamma (MF-Tyre, and the book for mu_x, M_x, M_y)
+    /// or gamma* (book elsewhere).
+    pub book_camber_symbols: bool,
+}
+
+impl Forms {
+    /// The forms of `variant`.
+    pub fn of(variant: Variant) -> Forms {
+        let book = variant == Variant::Book;
+        Forms {
+            a_mu: if book { 10.0 } else { 1.0 },
+            use_lmuv: book,
+            eps_v: if book { 0.1 } else { 1e-6 },
+            book_reverse: book,
+            book_bt: book,
+            book_dt: book,
+            trail_lfzo: !book,
+            dr_cos_prime: book,
+            mzr_cos_prime: book,
+            book_alpha_eq: book,
+            book_s: book,
+            book_fy_prime: book,
+            book_mx: book,
+            book_my: book,
+            fz_camber_term: book,
+            book_camber_symbols: book,
+        }
+    }
+}

@@ -1,0 +1,1 @@
+//! The `.tir` property-file reader and writer (NOTES.md section 6).
