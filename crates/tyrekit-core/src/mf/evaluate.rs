@@ -1,7 +1,10 @@
 //! One operating point to [`Output`], and the batch loop over slices.
 
+use super::aligning::{self, Forces};
+use super::inputs::{has_nan, prepare};
+use super::turn_slip::Zeta;
 use super::variant::{Forms, Options};
-use super::{Input, Output, N_OUTPUTS};
+use super::{lateral, longitudinal, overturning, rolling, vertical, Input, Output, N_OUTPUTS};
 use crate::params::Params;
 
 /// Why a model cannot be built or a batch cannot be evaluated.
@@ -40,6 +43,31 @@ pub struct Model {
 impl Model {
     /// Check `params` and `opts` and build the model.
     pub fn new(params: Params, opts: Options) -> Result<Model, EvalError> {
+        if opts.turn_slip {
+            return Err(EvalError::Unsupported("turn slip (section 4.3.3)".into()));
+        }
+        let positive: [(&'static str, f64); 5] = [
+            ("FNOMIN", params.FNOMIN),
+            ("UNLOADED_RADIUS", params.UNLOADED_RADIUS),
+            ("LONGVL", params.LONGVL),
+            ("NOMPRES", params.NOMPRES),
+            ("VERTICAL_STIFFNESS", params.VERTICAL_STIFFNESS),
+        ];
+        for (name, value) in positive {
+            if !(value > 0.0 && value.is_finite()) {
+                return Err(EvalError::InvalidParameter { name, value, why: "must be a positive number" });
+            }
+        }
+        if !(params.LFZO > 0.0) {
+            return Err(EvalError::InvalidParameter { name: "LFZO", value: params.LFZO, why: "must be positive" });
+        }
+        if opts.limits && !(params.VXLOW > 0.0) {
+            return Err(EvalError::InvalidParameter {
+                name: "VXLOW",
+                value: params.VXLOW,
+                why: "must be positive when limit checks are on",
+            });
+        }
         Ok(Model { p: params, opts, forms: Forms::of(opts.variant) })
     }
 
@@ -54,8 +82,64 @@ impl Model {
     }
 
     /// Evaluate one operating point.
-    pub fn evaluate(&self, _input: &Input) -> Output {
-        Output::nan()
+    pub fn evaluate(&self, input: &Input) -> Output {
+        if has_nan(input) {
+            return Output::nan();
+        }
+        let pt = prepare(self, input);
+        let z = Zeta::NONE;
+        let long = longitudinal::pure(self, &pt, &z);
+        let lat = lateral::pure(self, &pt, pt.gamma_s, &z);
+        let fx = longitudinal::g_x_alpha(self, &pt) * long.fx0; // (4.E50)
+        let gyk = lateral::g_y_kappa(self, &pt, pt.gamma_s);
+        let fy = gyk * lat.fy0 + lateral::s_vy_kappa(self, &pt, lat.muy, &z); // (4.E58)
+        let fy0_flat = lateral::pure(self, &pt, 0.0, &z);
+        let fy_prime = if self.forms.book_fy_prime {
+            lateral::g_y_kappa(self, &pt, 0.0) * fy0_flat.fy0 // (4.E74) with gamma = phi_t = 0 throughout
+        } else {
+            gyk * fy0_flat.fy0 // MF-Tyre: G_y_kappa at the actual camber (NOTES.md 3.10 item 16)
+        };
+        let torque = aligning::combined(self, &pt, &z, &Forces { fy0: &lat, fy_prime, kxk: long.kxk, fx, fy });
+        let mx = overturning::mx(self, &pt, fy);
+        let my = rolling::my(self, &pt, fx);
+
+        let cz0 = vertical::pressure_stiffness(self, &pt);
+        let (omega, re) = vertical::rolling_radius(self, &pt, cz0, input.omega);
+        let (rho, rl, cz) = vertical::deflection(self, &pt, omega, fx, fy);
+        let (two_a, two_b) = vertical::contact_patch(self, &pt, cz0);
+        let (cx, cy) = vertical::carcass_stiffness(self, &pt);
+        let muy = if self.opts.limits { lat.muy.abs() } else { lat.muy }; // NOTES.md 4.2
+        Output {
+            fx,
+            fy,
+            fz: pt.fz_raw,
+            mx,
+            my,
+            mz: torque.mz,
+            kappa: pt.kappa_out,
+            alpha: if input.vx == 0.0 { 0.0 } else { input.alpha }, // NOTES.md 7 item 16
+            gamma: input.gamma,
+            phit: pt.phit,
+            vx: input.vx,
+            p: pt.p,
+            re,
+            rho,
+            two_a,
+            t: torque.t,
+            mux: long.mux,
+            muy,
+            omega,
+            rl,
+            two_b,
+            mzr: torque.mzr,
+            cx,
+            cy,
+            cz,
+            kya: lat.kya,
+            sigmax: (long.kxk / cx).abs(),
+            sigmay: (lat.kya / cy).abs(),
+            kxk: long.kxk,
+        }
     }
 }
 

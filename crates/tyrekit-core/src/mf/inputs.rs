@@ -1,1 +1,145 @@
-//! placeholder
+//! Input processing (NOTES.md section 5.1) and the basic quantities (4.E1)-(4.E8).
+
+use super::evaluate::Model;
+use super::variant::{CamberInput, SlipAngleInput};
+use super::{sgn, sgn_plus, Input};
+use std::f64::consts::PI;
+
+/// One operating point after limit checks and low-speed processing, with the quantities of (4.E1)-(4.E8).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Point {
+    /// Input load after lift-off, F_z^u = max(F_z, 0) [N]; used by R_e, contact patch and M_y.
+    pub fz_raw: f64,
+    /// Load of the force equations: F_z^u, capped at FZMAX with limit checks [N].
+    pub fz: f64,
+    /// Load of the moment peaks D_t, D_r and of the deflection: F_z, raised to FZMIN with limit checks
+    /// (0 at lift-off) [N] (NOTES.md section 3.4).
+    pub fz_floor: f64,
+    /// Longitudinal slip as input [-] (wheel speed estimate, M_y).
+    pub kappa_in: f64,
+    /// Longitudinal slip after low-speed scaling, before clipping [-] (output 7).
+    pub kappa_out: f64,
+    /// Longitudinal slip of the force equations [-].
+    pub kappa: f64,
+    /// Inclination angle of the force equations [rad].
+    pub gamma: f64,
+    /// Turn slip after processing [1/m].
+    pub phit: f64,
+    /// Forward speed [m/s].
+    pub vx: f64,
+    /// Inflation pressure of the equations [Pa].
+    pub p: f64,
+    /// Low-speed factor w_s of NOTES.md section 5.2 (1 above VXLOW or without limit checks).
+    pub ws: f64,
+    /// F'_zo (4.E1) [N].
+    pub fz0_adapted: f64,
+    /// df_z (4.E2a) [-].
+    pub dfz: f64,
+    /// dp_i (4.E2b) [-].
+    pub dpi: f64,
+    /// alpha* (4.E3) [-].
+    pub alpha_s: f64,
+    /// gamma* (4.E4) [-].
+    pub gamma_s: f64,
+    /// cos'alpha (4.E6) [-].
+    pub cos_prime_alpha: f64,
+    /// lambda*_mux, lambda*_muy (4.E7).
+    pub lmux_star: f64,
+    pub lmuy_star: f64,
+    /// lambda'_mux, lambda'_muy (4.E8).
+    pub lmux_prime: f64,
+    pub lmuy_prime: f64,
+}
+
+/// Whether any input is NaN: such a point evaluates to all-NaN outputs.
+pub(crate) fn has_nan(input: &Input) -> bool {
+    [input.fz, input.kappa, input.alpha, input.gamma, input.phit, input.vx, input.p, input.omega.unwrap_or(0.0)]
+        .iter()
+        .any(|v| v.is_nan())
+}
+
+/// Process the inputs of one point (NOTES.md section 5.1) and work out (4.E1)-(4.E8).
+pub(crate) fn prepare(m: &Model, input: &Input) -> Point {
+    let p = &m.p;
+    let fz_raw = input.fz.max(0.0);
+    let vx = input.vx;
+    let mut kappa = input.kappa;
+    let mut alpha = input.alpha;
+    let mut gamma = input.gamma;
+    let mut phit = input.phit;
+    let mut pressure = input.p;
+    let mut fz = fz_raw;
+    let mut fz_floor = fz_raw;
+    let mut ws = 1.0;
+    if m.opts.limits {
+        phit *= input.alpha.cos(); // MFeval's empirical turn-slip projection, NOTES.md section 5.1 step 3a
+        if vx.abs() <= p.VXLOW {
+            ws = 0.5 * (1.0 - (PI * vx / p.VXLOW).cos()); // NOTES.md section 5.2
+            let r = vx.abs() / p.VXLOW;
+            kappa *= r;
+            phit *= r;
+        }
+        if vx < 0.0 {
+            phit = -phit;
+        }
+        let slip_speed = vx.abs() + (vx * input.alpha.tan()).abs();
+        if slip_speed < p.VXLOW {
+            alpha *= slip_speed / p.VXLOW;
+        }
+        alpha = alpha.clamp(p.ALPMIN, p.ALPMAX);
+        gamma = gamma.clamp(p.CAMMIN, p.CAMMAX);
+        fz = fz_raw.min(p.FZMAX);
+        fz_floor = if fz_raw > 0.0 { fz.max(p.FZMIN) } else { 0.0 };
+        pressure = pressure.clamp(p.PRESMIN, p.PRESMAX);
+    }
+    let kappa_out = kappa;
+    if m.opts.limits {
+        kappa = kappa.clamp(p.KPUMIN, p.KPUMAX);
+    }
+
+    let fz0_adapted = p.LFZO * p.FNOMIN; // (4.E1)
+    let dfz = (fz - fz0_adapted) / fz0_adapted; // (4.E2a)
+    let dpi = (pressure - p.NOMPRES) / p.NOMPRES; // (4.E2b)
+    let alpha_s = match m.opts.slip_angle {
+        SlipAngleInput::Angle => alpha,
+        SlipAngleInput::Tangent => alpha.tan() * sgn(vx), // (4.E3)
+    };
+    let gamma_s = match m.opts.camber {
+        CamberInput::Angle => gamma,
+        CamberInput::Sine => gamma.sin(), // (4.E4)
+    };
+    // Slip and contact-centre velocities, ISO-W: V_sx = -kappa |V_x|, V_sy = tan(alpha) |V_x| (NOTES.md 1.1, 4.E3).
+    let vsx = -kappa * vx.abs();
+    let vsy = alpha.tan() * vx.abs();
+    let vs = vsx.hypot(vsy);
+    let vc = vx.hypot(vsy);
+    let f = &m.forms;
+    let cos_prime_alpha = vx / (vc + f.eps_v * sgn_plus(vc)); // (4.E6), (4.E6a)
+    let lmuv = if f.use_lmuv { p.LMUV } else { 0.0 }; // NOTES.md 3.10 item 2
+    let lmux_star = p.LMUX / (1.0 + lmuv * vs / p.LONGVL); // (4.E7)
+    let lmuy_star = p.LMUY / (1.0 + lmuv * vs / p.LONGVL); // (4.E7)
+    let degressive = |l: f64| f.a_mu * l / (1.0 + (f.a_mu - 1.0) * l); // (4.E8)
+    Point {
+        fz_raw,
+        fz,
+        fz_floor,
+        kappa_in: input.kappa,
+        kappa_out,
+        kappa,
+        gamma,
+        phit,
+        vx,
+        p: pressure,
+        ws,
+        fz0_adapted,
+        dfz,
+        dpi,
+        alpha_s,
+        gamma_s,
+        cos_prime_alpha,
+        lmux_star,
+        lmuy_star,
+        lmux_prime: degressive(lmux_star),
+        lmuy_prime: degressive(lmuy_star),
+    }
+}

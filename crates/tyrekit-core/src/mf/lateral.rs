@@ -1,1 +1,83 @@
-//! placeholder
+//! Lateral force: pure side slip (4.E19)-(4.E30) and combined slip (4.E58)-(4.E67).
+
+use super::evaluate::Model;
+use super::inputs::Point;
+use super::turn_slip::Zeta;
+use super::variant::SlipAngleInput;
+use super::{sgn_plus, EPS};
+use crate::curve;
+
+/// Pure side-slip results at one gamma*.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PureLateral {
+    /// F_y0 (4.E19) [N].
+    pub fy0: f64,
+    /// mu_y (4.E23) [-], 0 at zero load.
+    pub muy: f64,
+    /// K_y_alpha (4.E25) [N/rad].
+    pub kya: f64,
+    /// B_y (4.E26), C_y (4.E21).
+    pub by: f64,
+    pub cy: f64,
+    /// S_Hy (4.E27) [-], S_Vy (4.E29) [N].
+    pub shy: f64,
+    pub svy: f64,
+}
+
+/// F_y0 at camber `gamma_s` (the actual gamma*, or 0 for F'_y of (4.E74)), (4.E19)-(4.E30).
+pub(crate) fn pure(m: &Model, pt: &Point, gamma_s: f64, z: &Zeta) -> PureLateral {
+    let p = &m.p;
+    let (fz, dfz, dpi, fz0a) = (pt.fz, pt.dfz, pt.dpi, pt.fz0_adapted);
+    let g2 = gamma_s * gamma_s;
+    let kya = p.PKY1 * fz0a * (1.0 + p.PPY1 * dpi) * (1.0 - p.PKY3 * gamma_s.abs())
+        * (p.PKY4 * ((fz / fz0a) / ((p.PKY2 + p.PKY5 * g2) * (1.0 + p.PPY2 * dpi))).atan()).sin()
+        * z.z3
+        * p.LKY; // (4.E25)
+    let svyg = fz * (p.PVY3 + p.PVY4 * dfz) * gamma_s * p.LKYC * pt.lmuy_prime * z.z2; // (4.E28)
+    let kyg0 = fz * (p.PKY6 + p.PKY7 * dfz) * (1.0 + p.PPY5 * dpi) * p.LKYC; // (4.E30)
+    let shy = ((p.PHY1 + p.PHY2 * dfz) * p.LHY
+        + z.z0 * (kyg0 * gamma_s - svyg) / (kya + EPS * sgn_plus(kya))
+        + z.z4
+        - 1.0)
+        * pt.ws; // (4.E27) (zeta_0 multiplies the fraction only, NOTES.md 1.1); low-speed factor (NOTES.md 5.2)
+    let svy = (fz * (p.PVY1 + p.PVY2 * dfz) * p.LVY * pt.lmuy_prime * z.z2 + svyg) * pt.ws; // (4.E29)
+    let alpha_y = pt.alpha_s + shy; // (4.E20)
+    let cy = p.PCY1 * p.LCY; // (4.E21)
+    let muy = (p.PDY1 + p.PDY2 * dfz) * (1.0 + p.PPY3 * dpi + p.PPY4 * dpi * dpi) * (1.0 - p.PDY3 * g2)
+        * pt.lmuy_star; // (4.E23)
+    let dy = muy * fz * z.z2; // (4.E22)
+    let mut ey = (p.PEY1 + p.PEY2 * dfz) * (1.0 + p.PEY5 * g2 - (p.PEY3 + p.PEY4 * gamma_s) * sgn_plus(alpha_y))
+        * p.LEY; // (4.E24)
+    if m.opts.limits {
+        ey = ey.min(1.0); // (<= 1) of (4.E24)
+    }
+    let by = kya / (cy * dy + EPS * sgn_plus(dy)); // (4.E26)
+    let mut fy0 = curve::sine(by, cy, dy, ey, alpha_y) + svy; // (4.E19)
+    if pt.vx < 0.0 && m.opts.slip_angle == SlipAngleInput::Tangent && !m.forms.book_reverse {
+        fy0 = -fy0; // MF-Tyre with alpha* = tan(alpha) sgn(V_x), backward running (NOTES.md 3.3, 7 item 14)
+    }
+    let muy = if fz == 0.0 { 0.0 } else { muy }; // NOTES.md 3.3
+    PureLateral { fy0, muy, kya, by, cy, shy, svy }
+}
+
+/// Weighting G_y_kappa of the side force under longitudinal slip at camber `gamma_s`, (4.E59)-(4.E65).
+pub(crate) fn g_y_kappa(m: &Model, pt: &Point, gamma_s: f64) -> f64 {
+    let p = &m.p;
+    let c = p.RCY1; // (4.E63)
+    let mut e = p.REY1 + p.REY2 * pt.dfz; // (4.E64)
+    if m.opts.limits {
+        e = e.min(1.0); // (<= 1) of (4.E64)
+    }
+    let shyk = p.RHY1 + p.RHY2 * pt.dfz; // (4.E65)
+    let kappa_big_s = pt.kappa + shyk; // (4.E61)
+    let b = (p.RBY1 + p.RBY4 * gamma_s * gamma_s) * curve::cos_atan(p.RBY2 * (pt.alpha_s - p.RBY3)) * p.LYKA; // (4.E62)
+    curve::cosine(b, c, 1.0, e, kappa_big_s) / curve::cosine(b, c, 1.0, e, shyk) // (4.E59), (4.E60)
+}
+
+/// The kappa-induced side force S_Vy_kappa (4.E66), (4.E67) [N], with `muy` of F_y0 (4.E23).
+pub(crate) fn s_vy_kappa(m: &Model, pt: &Point, muy: f64, z: &Zeta) -> f64 {
+    let p = &m.p;
+    let dvyk = muy * pt.fz * (p.RVY1 + p.RVY2 * pt.dfz + p.RVY3 * pt.gamma_s) * curve::cos_atan(p.RVY4 * pt.alpha_s)
+        * z.z2; // (4.E67)
+    dvyk * (p.RVY5 * (p.RVY6 * pt.kappa).atan()).sin() * p.LVYKA * pt.ws // (4.E66), RVY6 times kappa (NOTES.md 1.1)
+}

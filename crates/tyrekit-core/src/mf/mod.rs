@@ -14,6 +14,32 @@ mod turn_slip;
 pub mod variant;
 mod vertical;
 
+/// The small quantity epsilon of the seed's denominators (4.E6a, 4.E16, 4.E26, 4.E27, 4.E39); MF-Tyre uses
+/// 1e-6 for all of them (NOTES.md 5.5).
+pub(crate) const EPS: f64 = 1e-6;
+
+/// sgn x in {-1, 0, +1}.
+#[inline]
+pub(crate) fn sgn(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// sgn+ x: +1 for x >= 0, else -1; the sign given to epsilon beside a quantity that may be 0 (NOTES.md 5.5).
+#[inline]
+pub(crate) fn sgn_plus(x: f64) -> f64 {
+    if x >= 0.0 {
+        1.0
+    } else {
+        -1.0
+    }
+}
+
 pub use evaluate::{evaluate, evaluate_batch, BatchInput, EvalError, Model};
 pub use variant::{CamberInput, Options, SlipAngleInput, Variant};
 

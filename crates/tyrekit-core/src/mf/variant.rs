@@ -90,7 +90,7 @@ pub(crate) struct Forms {
     /// [6, 14] Backward running: the book puts sgn V_cx into alpha* (4.E3), D_t0 (4.E42) and D_r (4.E47);
     /// MF-Tyre instead negates F_x0 (and F_y0 when alpha* = tan alpha sgn V_x) and drops sgn V_x from D_t.
     pub book_reverse: bool,
-    /// [9] B_t camber factor: (1 + q_Bz5|g*| + q_Bz6 g*^2)/lambda'_muy (book 4.E40) or
+    /// [9] B_t camber factor (camber symbol gamma* in the book, gamma in MF-Tyre: item 23): (1 + q_Bz5|g*| + q_Bz6 g*^2)/lambda'_muy (book 4.E40) or
     /// (1 + q_Bz4 g + q_Bz5|g|)/lambda*_muy (MF-Tyre, Besselink et al. 2010 A58).
     pub book_bt: bool,
     /// [10] D_t camber factor: (1 + q_Dz3|g*| + q_Dz4 g*^2) (book 4.E43) or (1 + q_Dz3 g + q_Dz4 g^2) (MF-Tyre).
@@ -114,9 +114,6 @@ pub(crate) struct Forms {
     pub book_my: bool,
     /// [19] (4.E68) with the camber term q_Fz3 gamma^2 (book) or without (MF-Tyre 6.1).
     pub fz_camber_term: bool,
-    /// [23] Camber symbol in mu_x, D_t, B_t, s, M_x, M_y, K_zgr0: gamma (MF-Tyre, and the book for mu_x, M_x, M_y)
-    /// or gamma* (book elsewhere).
-    pub book_camber_symbols: bool,
 }
 
 impl Forms {
@@ -139,7 +136,6 @@ impl Forms {
             book_mx: book,
             book_my: book,
             fz_camber_term: book,
-            book_camber_symbols: book,
         }
     }
 }
