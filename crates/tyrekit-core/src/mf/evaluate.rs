@@ -38,6 +38,8 @@ pub struct Model {
     pub(crate) p: Params,
     pub(crate) opts: Options,
     pub(crate) forms: Forms,
+    /// q_Fz1 of (4.E68), from VERTICAL_STIFFNESS and q_Fz2 (NOTES.md 4.3).
+    pub(crate) qfz1: f64,
 }
 
 impl Model {
@@ -46,29 +48,22 @@ impl Model {
         if opts.turn_slip {
             return Err(EvalError::Unsupported("turn slip (section 4.3.3)".into()));
         }
-        let positive: [(&'static str, f64); 5] = [
+        let mut positive = vec![
             ("FNOMIN", params.FNOMIN),
+            ("LFZO", params.LFZO),
             ("UNLOADED_RADIUS", params.UNLOADED_RADIUS),
             ("LONGVL", params.LONGVL),
             ("NOMPRES", params.NOMPRES),
             ("VERTICAL_STIFFNESS", params.VERTICAL_STIFFNESS),
         ];
-        for (name, value) in positive {
-            if !(value > 0.0 && value.is_finite()) {
-                return Err(EvalError::InvalidParameter { name, value, why: "must be a positive number" });
-            }
+        if opts.limits {
+            positive.push(("VXLOW", params.VXLOW)); // divides the low-speed factors (NOTES.md 5.2)
         }
-        if !(params.LFZO > 0.0) {
-            return Err(EvalError::InvalidParameter { name: "LFZO", value: params.LFZO, why: "must be positive" });
+        if let Some(&(name, value)) = positive.iter().find(|(_, v)| v.is_nan() || *v <= 0.0 || v.is_infinite()) {
+            return Err(EvalError::InvalidParameter { name, value, why: "must be a positive number" });
         }
-        if opts.limits && !(params.VXLOW > 0.0) {
-            return Err(EvalError::InvalidParameter {
-                name: "VXLOW",
-                value: params.VXLOW,
-                why: "must be positive when limit checks are on",
-            });
-        }
-        Ok(Model { p: params, opts, forms: Forms::of(opts.variant) })
+        let qfz1 = vertical::stiffness_coefficient(&params);
+        Ok(Model { p: params, opts, forms: Forms::of(opts.variant), qfz1 })
     }
 
     /// The parameters the model evaluates.
@@ -93,7 +88,8 @@ impl Model {
         let fx = longitudinal::g_x_alpha(self, &pt) * long.fx0; // (4.E50)
         let gyk = lateral::g_y_kappa(self, &pt, pt.gamma_s);
         let fy = gyk * lat.fy0 + lateral::s_vy_kappa(self, &pt, lat.muy, &z); // (4.E58)
-        let fy0_flat = lateral::pure(self, &pt, 0.0, &z);
+        // F_y0 at gamma* = 0 for F'_y (4.E74): computed once, and only when the camber makes it differ.
+        let fy0_flat = if pt.gamma_s == 0.0 { lat } else { lateral::pure(self, &pt, 0.0, &z) };
         let fy_prime = if self.forms.book_fy_prime {
             lateral::g_y_kappa(self, &pt, 0.0) * fy0_flat.fy0 // (4.E74) with gamma = phi_t = 0 throughout
         } else {

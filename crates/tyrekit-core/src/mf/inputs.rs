@@ -100,9 +100,10 @@ pub(crate) fn prepare(m: &Model, input: &Input) -> Point {
     let fz0_adapted = p.LFZO * p.FNOMIN; // (4.E1)
     let dfz = (fz - fz0_adapted) / fz0_adapted; // (4.E2a)
     let dpi = (pressure - p.NOMPRES) / p.NOMPRES; // (4.E2b)
+    let tan_alpha = alpha.tan();
     let alpha_s = match m.opts.slip_angle {
         SlipAngleInput::Angle => alpha,
-        SlipAngleInput::Tangent => alpha.tan() * sgn(vx), // (4.E3)
+        SlipAngleInput::Tangent => tan_alpha * sgn(vx), // (4.E3)
     };
     let gamma_s = match m.opts.camber {
         CamberInput::Angle => gamma,
@@ -110,9 +111,9 @@ pub(crate) fn prepare(m: &Model, input: &Input) -> Point {
     };
     // Slip and contact-centre velocities, ISO-W: V_sx = -kappa |V_x|, V_sy = tan(alpha) |V_x| (NOTES.md 1.1, 4.E3).
     let vsx = -kappa * vx.abs();
-    let vsy = alpha.tan() * vx.abs();
-    let vs = vsx.hypot(vsy);
-    let vc = vx.hypot(vsy);
+    let vsy = tan_alpha * vx.abs();
+    let vs = (vsx * vsx + vsy * vsy).sqrt();
+    let vc = (vx * vx + vsy * vsy).sqrt();
     let f = &m.forms;
     let cos_prime_alpha = vx / (vc + f.eps_v * sgn_plus(vc)); // (4.E6), (4.E6a)
     let lmuv = if f.use_lmuv { p.LMUV } else { 0.0 }; // NOTES.md 3.10 item 2

@@ -3,6 +3,7 @@
 
 use super::evaluate::Model;
 use super::inputs::Point;
+use crate::params::Params;
 
 /// Tolerance of the effective-rolling-radius iteration [m] (NOTES.md 4.1).
 const RE_TOL: f64 = 1e-9;
@@ -10,6 +11,11 @@ const RE_TOL: f64 = 1e-9;
 const RE_MAX_ITER: usize = 100;
 /// Deflection reported at zero load, so that the secant stiffness is 0 (NOTES.md 5.4) [m].
 const RHO_AT_ZERO_LOAD: f64 = 1e-6;
+
+/// q_Fz1 = sqrt((C_z0 R_o / F_zo)^2 - 4 q_Fz2), so that dF_z/drho = C_z0 at F_zo (NOTES.md 4.3).
+pub(crate) fn stiffness_coefficient(p: &Params) -> f64 {
+    ((p.VERTICAL_STIFFNESS * p.UNLOADED_RADIUS / p.FNOMIN).powi(2) - 4.0 * p.Q_FZ2).sqrt()
+}
 
 /// Vertical stiffness at nominal load corrected for pressure, C_z = VERTICAL_STIFFNESS (1 + PFZ1 dp_i) [N/m].
 pub(crate) fn pressure_stiffness(m: &Model, pt: &Point) -> f64 {
@@ -52,14 +58,13 @@ pub(crate) fn rolling_radius(m: &Model, pt: &Point, cz: f64, omega: Option<f64>)
 /// Deflection, loaded radius and secant vertical stiffness (rho_z, R_l, C_z) [m, m, N/m] by inverting (4.E68)
 /// for the MF 6.1 load model (NOTES.md 4.3).
 ///
-/// q_Fz1 follows from VERTICAL_STIFFNESS so that dF_z/drho = C_z0 at F_zo; the book variant keeps the camber term
+/// The book variant keeps the camber term
 /// q_Fz3 gamma^2 of (4.E68) (NOTES.md 3.10 item 19).
 pub(crate) fn deflection(m: &Model, pt: &Point, omega: f64, fx: f64, fy: f64) -> (f64, f64, f64) {
     let p = &m.p;
     let r0 = p.UNLOADED_RADIUS;
     let fz0 = p.FNOMIN;
-    let qfz1 = ((p.VERTICAL_STIFFNESS * r0 / fz0).powi(2) - 4.0 * p.Q_FZ2).sqrt();
-    let qfz1 = if m.forms.fz_camber_term { qfz1 + p.Q_FZ3 * pt.gamma * pt.gamma } else { qfz1 }; // (4.E68)
+    let qfz1 = if m.forms.fz_camber_term { m.qfz1 + p.Q_FZ3 * pt.gamma * pt.gamma } else { m.qfz1 }; // (4.E68)
     let speed_force = (1.0 + p.Q_V2 * (r0 / p.LONGVL) * omega.abs() - (p.Q_FCX * fx / fz0).powi(2)
         - (p.Q_FCY * fy / fz0).powi(2))
         * (1.0 + p.PFZ1 * pt.dpi)
