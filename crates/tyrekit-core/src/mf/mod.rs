@@ -10,6 +10,8 @@ mod lateral;
 mod longitudinal;
 mod overturning;
 mod rolling;
+#[cfg(test)]
+mod tests;
 mod turn_slip;
 pub mod variant;
 mod vertical;

@@ -1,0 +1,347 @@
+//! Engine tests against values computed elsewhere: hand-worked book values and the limiting cases the seed states.
+//! (The MFeval reference outputs are checked by the Python test suite, tests/test_reference_mfeval.py.)
+
+use super::inputs::prepare;
+use super::turn_slip::Zeta;
+use super::*;
+use crate::params::Params;
+
+/// A round-number parameter set for working the printed equations by hand.
+fn hand_params() -> Params {
+    let mut p = Params::default();
+    for (name, value) in [
+        ("FNOMIN", 4000.0),
+        ("LFZO", 1.0),
+        ("UNLOADED_RADIUS", 0.3),
+        ("LONGVL", 16.0),
+        ("NOMPRES", 200000.0),
+        ("PCX1", 1.6),
+        ("PDX1", 1.0),
+        ("PDX2", -0.1),
+        ("PDX3", 2.0),
+        ("PEX1", 0.2),
+        ("PEX2", 0.0),
+        ("PEX3", 0.0),
+        ("PEX4", 0.1),
+        ("PKX1", 20.0),
+        ("PKX2", 0.0),
+        ("PKX3", 0.0),
+        ("PHX1", 0.001),
+        ("PHX2", 0.0),
+        ("PVX1", 0.01),
+        ("PVX2", 0.0),
+        ("PPX1", 0.0),
+        ("PPX2", 0.0),
+        ("PPX3", 0.0),
+        ("PPX4", 0.0),
+        ("RBX1", 12.0),
+        ("RBX2", 10.0),
+        ("RBX3", 0.0),
+        ("RCX1", 1.0),
+        ("REX1", 0.0),
+        ("REX2", 0.0),
+        ("RHX1", 0.0),
+        ("PCY1", 1.3),
+        ("PDY1", 0.9),
+        ("PDY2", -0.1),
+        ("PDY3", 1.0),
+        ("PEY1", -0.5),
+        ("PEY2", 0.0),
+        ("PEY3", 0.1),
+        ("PEY4", 0.0),
+        ("PEY5", 0.0),
+        ("PKY1", -15.0),
+        ("PKY2", 1.5),
+        ("PKY3", 0.2),
+        ("PKY4", 2.0),
+        ("PKY5", 0.0),
+        ("PKY6", -1.0),
+        ("PKY7", 0.0),
+        ("PHY1", 0.002),
+        ("PHY2", 0.0),
+        ("PVY1", 0.01),
+        ("PVY2", 0.0),
+        ("PVY3", -0.2),
+        ("PVY4", 0.0),
+        ("PPY1", 0.0),
+        ("PPY2", 0.0),
+        ("PPY3", 0.0),
+        ("PPY4", 0.0),
+        ("PPY5", 0.0),
+        ("RBY1", 10.0),
+        ("RBY2", 8.0),
+        ("RBY3", 0.0),
+        ("RBY4", 0.0),
+        ("RCY1", 1.0),
+        ("REY1", 0.0),
+        ("REY2", 0.0),
+        ("RHY1", 0.0),
+        ("RHY2", 0.0),
+        ("RVY1", 0.05),
+        ("RVY2", 0.0),
+        ("RVY3", 0.0),
+        ("RVY4", 10.0),
+        ("RVY5", 2.0),
+        ("RVY6", 10.0),
+        ("QBZ1", 10.0),
+        ("QBZ2", 0.0),
+        ("QBZ3", 0.0),
+        ("QBZ4", 0.7),
+        ("QBZ5", 0.5),
+        ("QBZ6", 2.0),
+        ("QBZ9", 0.0),
+        ("QBZ10", 0.5),
+        ("QCZ1", 1.1),
+        ("QDZ1", 0.1),
+        ("QDZ2", 0.0),
+        ("QDZ3", 0.5),
+        ("QDZ4", 1.0),
+        ("QDZ6", 0.002),
+        ("QDZ7", 0.0),
+        ("QDZ8", -0.1),
+        ("QDZ9", 0.0),
+        ("QDZ10", 0.0),
+        ("QDZ11", 0.0),
+        ("QEZ1", -1.0),
+        ("QEZ2", 0.0),
+        ("QEZ3", 0.0),
+        ("QEZ4", 0.2),
+        ("QEZ5", 0.0),
+        ("QHZ1", 0.001),
+        ("QHZ2", 0.0),
+        ("QHZ3", 0.0),
+        ("QHZ4", 0.0),
+        ("PPZ1", 0.0),
+        ("PPZ2", 0.0),
+        ("SSZ1", 0.02),
+        ("SSZ2", 0.01),
+        ("SSZ3", 0.1),
+        ("SSZ4", 0.0),
+        ("QSX1", 0.01),
+        ("QSX2", 0.5),
+        ("QSX3", 0.05),
+        ("QSX4", 0.0),
+        ("QSX5", 0.0),
+        ("QSX6", 0.0),
+        ("QSX7", 0.0),
+        ("QSX8", 0.0),
+        ("QSX9", 0.0),
+        ("QSX10", 0.0),
+        ("QSX11", 0.0),
+        ("PPMX1", 0.0),
+        ("QSY1", 0.01),
+        ("QSY2", 0.0),
+        ("QSY3", 0.001),
+        ("QSY4", 0.0),
+        ("QSY5", 0.0),
+        ("QSY6", 0.0),
+        ("QSY7", 0.85),
+        ("QSY8", -0.4),
+        ("LMUX", 0.9),
+        ("LMUY", 0.8),
+        ("LMUV", 0.1),
+        ("LKX", 1.0),
+        ("LKY", 1.0),
+        ("LCX", 1.0),
+        ("LCY", 1.0),
+        ("LEX", 1.0),
+        ("LEY", 1.0),
+        ("LHX", 1.0),
+        ("LHY", 1.0),
+        ("LVX", 1.0),
+        ("LVY", 1.0),
+        ("LKYC", 1.0),
+        ("LKZC", 1.0),
+        ("LTR", 1.0),
+        ("LRES", 1.0),
+        ("LXAL", 1.0),
+        ("LYKA", 1.0),
+        ("LVYKA", 1.0),
+        ("LS", 1.0),
+        ("LMX", 1.0),
+        ("LVMX", 1.0),
+        ("LMY", 1.0),
+    ] {
+        assert!(p.set(name, value), "{name}");
+    }
+    p
+}
+
+fn point(fz: f64, kappa: f64, alpha: f64, gamma: f64) -> Input {
+    Input { fz, kappa, alpha, gamma, phit: 0.0, vx: 20.0, p: 230000.0, omega: None }
+}
+
+fn close(ours: f64, hand: f64, what: &str) {
+    assert!((ours - hand).abs() <= 1e-12 * hand.abs() + 1e-12, "{what}: ours {ours}, by hand {hand}");
+}
+
+// The hand values below were worked from the printed equations (4.E1)-(4.E78), errata of NOTES.md 1 applied,
+// with A_mu = 10, epsilon_V = 0.1, alpha* = tan(alpha) sgn V_x, gamma* = sin(gamma), lambda_muV = 0.1, in a
+// separate transcription written for this purpose (not by this engine). E.g. for Fx0 at kappa = 0.08, alpha = 0:
+// df_z = 0.25, mu_x = (1.0 - 0.1*0.25)*0.9/(1 + 0.1*1.6/16) = 0.86881188..., D_x = 4344.06, K_x = 100000,
+// B_x = K_x/(1.6 D_x) = 14.387..., kappa_x = 0.081, E_x = 0.2*(1 - 0.1) = 0.18, S_Vx = 5000*0.01*lambda'_mux.
+
+#[test]
+fn book_pure_slip_matches_hand_worked_values() {
+    let model = Model::new(hand_params(), Options::book()).unwrap();
+    let fx0 = model.evaluate(&point(5000.0, 0.08, 0.0, 0.0)).fx; // G_x_alpha = 1 at alpha = 0
+    close(fx0, 4278.748837657933, "Fx0");
+    let pure_lat = model.evaluate(&point(5000.0, 0.0, 0.05, 0.03));
+    close(pure_lat.fy, -2546.6283466667082, "Fy0"); // G_y_kappa = 1, S_Vy_kappa = 0 at kappa = 0
+    close(pure_lat.t, 0.0317329922836046, "t0");
+    close(pure_lat.mzr, -1.0720135739552958, "Mzr0");
+    let mut p = hand_params();
+    for s in ["SSZ1", "SSZ2", "SSZ3"] {
+        p.set(s, 0.0);
+    }
+    let mz0 = Model::new(p, Options::book()).unwrap().evaluate(&point(5000.0, 0.0, 0.05, 0.03)).mz;
+    close(mz0, 77.18284384565618, "Mz0 (4.E31)"); // s = 0 removes s F_x, leaving -t0 F_y0(gamma = 0) + M_zr0
+}
+
+#[test]
+fn book_combined_slip_and_moments_match_hand_worked_values() {
+    let model = Model::new(hand_params(), Options::book()).unwrap();
+    let o = model.evaluate(&point(5000.0, 0.08, 0.05, 0.03));
+    close(o.fx, 3862.6870061187865, "Fx");
+    close(o.fy, -1889.357039061593, "Fy");
+    close(o.mz, 45.00359225064107, "Mz");
+    close(o.t, 0.01243006977063019, "t");
+    close(o.mzr, -0.73350250058246, "Mzr");
+    close(o.mx, -42.92544448240487, "Mx");
+    close(o.my, -15.43221067150899, "My");
+    let o = model.evaluate(&point(3000.0, -0.05, -0.1, 0.0));
+    close(o.fx, -1466.7593849701236, "Fx braking");
+    close(o.fy, 1987.8830995892988, "Fy braking");
+    close(o.mz, -31.65282988355726, "Mz braking");
+    close(o.my, -10.571481214224216 * (230000.0f64 / 200000.0).powf(-0.4), "My"); // hand value at p = p_io
+}
+
+fn reference_like() -> Params {
+    // Non-trivial MF 6.1 values (of the order of a car tyre's), with every asymmetry present.
+    let mut p = hand_params();
+    for (name, value) in [("RHX1", 0.003), ("RHY1", 0.002), ("RHY2", 0.001), ("REX1", -0.5), ("REY1", 0.3), ("RBY3", 0.01)] {
+        p.set(name, value);
+    }
+    p
+}
+
+fn all_options() -> Vec<Options> {
+    vec![Options::default(), Options { limits: false, ..Options::default() }, Options::book()]
+}
+
+#[test]
+fn combined_slip_reduces_to_pure_slip() {
+    // (4.E50), (4.E58): G_x_alpha = 1 at alpha* = 0 and G_y_kappa = 1, S_Vy_kappa = 0 at kappa = 0.
+    for opts in all_options() {
+        let m = Model::new(reference_like(), opts).unwrap();
+        for i in 0..41 {
+            let kappa = -0.4 + 0.02 * i as f64;
+            let input = point(4500.0, kappa, 0.0, 0.02);
+            let pure = longitudinal::pure(&m, &prepare(&m, &input), &Zeta::NONE).fx0;
+            assert_eq!(m.evaluate(&input).fx, pure, "{opts:?} kappa {kappa}");
+            let alpha = -0.3 + 0.015 * i as f64;
+            let input = point(4500.0, 0.0, alpha, 0.02);
+            let pt = prepare(&m, &input);
+            let pure = lateral::pure(&m, &pt, pt.gamma_s, &Zeta::NONE).fy0;
+            assert_eq!(m.evaluate(&input).fy, pure, "{opts:?} alpha {alpha}");
+        }
+    }
+}
+
+#[test]
+fn slopes_at_the_curve_centre_are_the_slip_stiffnesses() {
+    // (4.E15) K_x = dF_x0/dkappa_x and (4.E25) K_y = dF_y0/dalpha_y at the centre of the curve.
+    let opts = Options { limits: false, ..Options::default() };
+    let m = Model::new(reference_like(), opts).unwrap();
+    let h = 1e-6;
+    for fz in [2000.0, 4000.0, 7000.0] {
+        let at = |kappa: f64, alpha: f64| m.evaluate(&point(fz, kappa, alpha, 0.0));
+        let centre = -m.p.PHX1; // kappa_x = 0 (4.E10); S_Hx = p_Hx1 with p_Hx2 = 0
+        let slope = (at(centre + h, 0.0).fx - at(centre - h, 0.0).fx) / (2.0 * h);
+        let kxk = at(centre, 0.0).kxk;
+        assert!((slope - kxk).abs() < 1e-5 * kxk.abs(), "Fz {fz}: dFx/dkappa {slope} vs K_xkappa {kxk}");
+        let pt = prepare(&m, &point(fz, 0.0, 0.0, 0.0));
+        let centre = -lateral::pure(&m, &pt, 0.0, &Zeta::NONE).shy; // alpha_y = 0 (4.E20)
+        let slope = (at(0.0, centre + h).fy - at(0.0, centre - h).fy) / (2.0 * h);
+        let kya = at(0.0, centre).kya;
+        assert!((slope - kya).abs() < 1e-5 * kya.abs(), "Fz {fz}: dFy/dalpha {slope} vs K_yalpha {kya}");
+    }
+}
+
+#[test]
+fn a_tyre_without_asymmetry_terms_is_odd_in_slip_angle() {
+    let mut p = reference_like();
+    for name in ["PHY1", "PHY2", "PVY1", "PVY2", "PEY3", "PEY4", "QHZ1", "QHZ2", "QDZ6", "QDZ7", "RHY1", "RHY2", "RBY3",
+        "PHX1", "PVX1", "SSZ1", "RHX1", "QEZ4"]
+    {
+        p.set(name, 0.0);
+    }
+    for opts in all_options() {
+        let m = Model::new(p.clone(), opts).unwrap();
+        for i in 1..30 {
+            let alpha = 0.01 * i as f64;
+            let left = m.evaluate(&point(5000.0, 0.0, alpha, 0.0));
+            let right = m.evaluate(&point(5000.0, 0.0, -alpha, 0.0));
+            assert!((left.fy + right.fy).abs() <= 1e-9 * left.fy.abs(), "{opts:?} Fy at {alpha}");
+            assert!((left.mz + right.mz).abs() <= 1e-9 * left.mz.abs(), "{opts:?} Mz at {alpha}");
+            assert!((left.fx - right.fx).abs() <= 1e-9, "{opts:?} Fx at {alpha}");
+        }
+    }
+}
+
+#[test]
+fn bad_inputs_give_nan_or_documented_values_for_that_point_only() {
+    let m = Model::new(reference_like(), Options::default()).unwrap();
+    let nan = m.evaluate(&point(f64::NAN, 0.1, 0.0, 0.0));
+    assert!(nan.to_array().iter().all(|v| v.is_nan()));
+    // Lift-off: zero load gives zero forces and moments (NOTES.md 5.4).
+    let lift = m.evaluate(&point(-100.0, 0.1, 0.1, 0.0));
+    assert_eq!((lift.fz, lift.mux, lift.muy, lift.mx, lift.my), (0.0, 0.0, 0.0, 0.0, 0.0));
+    assert!(lift.fx.abs() < 1e-3 && lift.fy.abs() < 1e-3 && lift.mz.abs() < 1e-3);
+    for opts in all_options() {
+        let m = Model::new(reference_like(), opts).unwrap();
+        for input in [
+            point(f64::INFINITY, 0.1, 0.1, 0.0),
+            point(4000.0, f64::INFINITY, 0.1, 0.0),
+            point(4000.0, 1e12, -1e12, 1e3),
+            point(4000.0, 0.1, 0.1, 0.0),
+            Input { vx: 0.0, ..point(4000.0, 0.1, 0.1, 0.0) },
+            Input { vx: -10.0, ..point(4000.0, 0.1, 0.1, 0.0) },
+            Input { vx: f64::NEG_INFINITY, ..point(4000.0, 0.1, 0.1, 0.0) },
+        ] {
+            let o = m.evaluate(&input); // must not panic
+            assert_eq!(o.fz, input.fz.max(0.0));
+        }
+        let standstill = m.evaluate(&Input { vx: 0.0, ..point(4000.0, 0.1, 0.1, 0.0) });
+        assert!(standstill.fx.is_finite() && standstill.fy.is_finite() && standstill.mz.is_finite(), "{opts:?}");
+    }
+}
+
+#[test]
+fn batch_gives_the_single_point_answers_and_checks_lengths() {
+    let m = Model::new(reference_like(), Options::default()).unwrap();
+    let fz = [3000.0, f64::NAN, 6000.0];
+    let kappa = [0.05, 0.1, -0.2];
+    let alpha = [0.02, 0.0, -0.1];
+    let zero = [0.0; 3];
+    let vx = [20.0; 3];
+    let p = [230000.0; 3];
+    let batch = BatchInput { fz: &fz, kappa: &kappa, alpha: &alpha, gamma: &zero, phit: &zero, vx: &vx, p: &p, omega: None };
+    let mut out = vec![[0.0; N_OUTPUTS]; 3];
+    evaluate_batch(&m, &batch, &mut out).unwrap();
+    for i in [0, 2] {
+        assert_eq!(out[i], m.evaluate(&point(fz[i], kappa[i], alpha[i], 0.0)).to_array());
+    }
+    assert!(out[1].iter().all(|v| v.is_nan()));
+    let short = BatchInput { fz: &fz[..2], ..batch };
+    assert!(matches!(evaluate_batch(&m, &short, &mut out), Err(EvalError::LengthMismatch { .. })));
+}
+
+#[test]
+fn turn_slip_is_refused_until_it_is_implemented() {
+    let opts = Options { turn_slip: true, ..Options::default() };
+    assert!(matches!(Model::new(Params::default(), opts), Err(EvalError::Unsupported(_))));
+    let mut p = Params::default();
+    p.FNOMIN = 0.0;
+    assert!(matches!(Model::new(p, Options::default()), Err(EvalError::InvalidParameter { name: "FNOMIN", .. })));
+}
