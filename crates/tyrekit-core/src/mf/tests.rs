@@ -341,7 +341,29 @@ fn batch_gives_the_single_point_answers_and_checks_lengths() {
 fn turn_slip_is_refused_until_it_is_implemented() {
     let opts = Options { turn_slip: true, ..Options::default() };
     assert!(matches!(Model::new(Params::default(), opts), Err(EvalError::Unsupported(_))));
-    let mut p = Params::default();
-    p.FNOMIN = 0.0;
+    let p = Params { FNOMIN: 0.0, ..Params::default() };
     assert!(matches!(Model::new(p, Options::default()), Err(EvalError::InvalidParameter { name: "FNOMIN", .. })));
+}
+
+#[test]
+fn wheel_speed_follows_the_rolling_speed_in_both_directions() {
+    // V_sx = V_x - R_e omega and kappa = -V_sx/|V_x| (4.E5): R_e omega = V_x + kappa |V_x|.
+    let m = Model::new(reference_like(), Options { limits: false, ..Options::default() }).unwrap();
+    for vx in [15.0, -15.0] {
+        let o = m.evaluate(&Input { vx, ..point(4000.0, 0.1, 0.0, 0.0) });
+        let vsx = vx - o.re * o.omega;
+        assert!((-vsx / vx.abs() - 0.1).abs() < 1e-8, "V_x {vx}: kappa from omega {}", -vsx / vx.abs());
+    }
+}
+
+#[test]
+fn a_linear_load_deflection_law_needs_no_quadratic_term() {
+    // q_Fz2 = 0 makes (4.E68) linear: rho = F_z / C_z0 at nominal conditions (MFeval divides by 0, NOTES.md 7 item 11).
+    let mut p = reference_like();
+    p.Q_FZ2 = 0.0;
+    p.VERTICAL_STIFFNESS = 250000.0;
+    let m = Model::new(p, Options { limits: false, ..Options::default() }).unwrap();
+    let o = m.evaluate(&Input { p: 200000.0, ..point(4000.0, 0.0, 0.0, 0.0) });
+    assert!((o.rho - 4000.0 / 250000.0).abs() < 1e-12, "rho {}", o.rho);
+    assert!((o.cz - 250000.0).abs() < 1e-6, "C_z {}", o.cz);
 }

@@ -3,6 +3,7 @@
 
 use super::evaluate::Model;
 use super::inputs::Point;
+use super::sgn;
 use crate::params::Params;
 
 /// Tolerance of the effective-rolling-radius iteration [m] (NOTES.md 4.1).
@@ -31,8 +32,10 @@ pub(crate) fn free_radius(m: &Model, omega: f64) -> f64 {
 
 /// Wheel spin rate and effective rolling radius (omega, R_e) [rad/s, m] (NOTES.md 4.1).
 ///
-/// With `omega` given, R_e is evaluated once; otherwise omega = (1 + kappa) V_x / R_e is iterated on R_e
-/// until R_e changes by less than 1e-9 m, converged for this point alone (NOTES.md 7 item 7).
+/// With `omega` given, R_e is evaluated once; otherwise the rolling speed R_e omega = V_x + kappa |V_x| (from
+/// (4.E5) with V_sx = V_x - R_e omega) is iterated on R_e until R_e changes by less than 1e-9 m, converged for this
+/// point alone (NOTES.md 7 item 7). MFeval's (1 + kappa) V_x is the same for V_x >= 0 and wrong backwards
+/// (NOTES.md 7 item 21).
 pub(crate) fn rolling_radius(m: &Model, pt: &Point, cz: f64, omega: Option<f64>) -> (f64, f64) {
     let p = &m.p;
     let fz_n = pt.fz_raw / p.FNOMIN;
@@ -43,13 +46,14 @@ pub(crate) fn rolling_radius(m: &Model, pt: &Point, cz: f64, omega: Option<f64>)
     }
     let mut re = 0.965 * p.UNLOADED_RADIUS;
     let mut re_prev = p.UNLOADED_RADIUS;
-    let mut w = (1.0 + pt.kappa_in) * pt.vx / re;
+    let rolling_speed = (1.0 + pt.kappa_in * sgn(pt.vx)) * pt.vx;
+    let mut w = rolling_speed / re;
     for _ in 0..RE_MAX_ITER {
         if (re_prev - re).abs() <= RE_TOL {
             break;
         }
         re_prev = re;
-        w = (1.0 + pt.kappa_in) * pt.vx / re;
+        w = rolling_speed / re;
         re = re_of(w);
     }
     (w, re)
