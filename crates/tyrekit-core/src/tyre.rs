@@ -135,6 +135,12 @@ impl FileFormat {
     }
 }
 
+/// The [MDI_HEADER] texts of a property file made by [`Tyre::from_params`].
+const HEADER_TEXTS: &[(&str, &str)] = &[("FILE_TYPE", "tir"), ("FILE_FORMAT", "ASCII")];
+/// The [UNITS] texts of a property file made by [`Tyre::from_params`].
+const SI_UNITS: &[(&str, &str)] =
+    &[("LENGTH", "meter"), ("FORCE", "newton"), ("ANGLE", "radians"), ("MASS", "kg"), ("TIME", "second")];
+
 /// A `KEY = value` line of a property file that is not a table parameter: a quoted text value, or an
 /// unknown key with its raw (unquoted) value.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -183,15 +189,23 @@ pub struct Tyre {
 }
 
 impl Tyre {
-    /// A tyre with every parameter at its table default (MF 6.1), nothing defaulted-reported.
+    /// A tyre with `params` (MF 6.1, SI), nothing defaulted-reported, every parameter written by
+    /// [`write_tir`](crate::tir::write_tir), with the standard [MDI_HEADER] texts and an SI [UNITS] section.
     pub fn from_params(params: Params) -> Tyre {
+        let text = |section: &str, (key, value): (&str, &str)| Entry {
+            section: section.to_string(),
+            key: key.to_string(),
+            value: value.to_string(),
+        };
+        let header = HEADER_TEXTS.iter().map(|&e| text("MDI_HEADER", e));
+        let units = SI_UNITS.iter().map(|&e| text("UNITS", e));
         Tyre {
             params,
             defaulted: Vec::new(),
             warnings: Vec::new(),
             format: FileFormat::Mf61,
             given: PARAMS.iter().map(|p| p.name).collect(),
-            texts: Vec::new(),
+            texts: header.chain(units).collect(),
             unknown: Vec::new(),
             tables: Vec::new(),
             units: UnitSystem::SI,

@@ -26,8 +26,10 @@ struct Reader<'s> {
     source: &'s str,
     line: usize,
     section: Option<String>,
-    /// Whether rows of the current section go to the last entry of `tables`.
+    /// Whether lines without '=' in the current section are table rows.
     in_table: bool,
+    /// Whether the current section's table has been started (is the last entry of `tables`).
+    table_started: bool,
     given: Vec<Given>,
     texts: Vec<Entry>,
     unknown: Vec<Entry>,
@@ -56,6 +58,7 @@ impl<'s> Reader<'s> {
             line: 0,
             section: None,
             in_table: false,
+            table_started: false,
             given: Vec::new(),
             texts: Vec::new(),
             unknown: Vec::new(),
@@ -85,9 +88,7 @@ impl<'s> Reader<'s> {
             Line::Blank | Line::Comment => Ok(()),
             Line::Section(name) => {
                 self.in_table = TABLE_SECTIONS.contains(&name.as_str());
-                if self.in_table {
-                    self.tables.push(Table { section: name.clone(), lines: Vec::new() });
-                }
+                self.table_started = false;
                 self.section = Some(name);
                 Ok(())
             }
@@ -98,13 +99,14 @@ impl<'s> Reader<'s> {
 
     /// A line without '=': a table row if the section is a table or the row opens one with a `{` header.
     fn row(&mut self, row: &str) -> Result<(), TirError> {
-        match &self.section {
-            Some(section) if !self.in_table && row.starts_with('{') => {
-                self.tables.push(Table { section: section.clone(), lines: Vec::new() });
-                self.in_table = true;
-            }
-            _ if !self.in_table => return Err(self.error(None, format!("expected KEY = value, found '{row}'"))),
-            _ => {}
+        self.in_table |= row.starts_with('{');
+        let section = match &self.section {
+            Some(section) if self.in_table => section.clone(),
+            _ => return Err(self.error(None, format!("expected KEY = value, found '{row}'"))),
+        };
+        if !self.table_started {
+            self.tables.push(Table { section, lines: Vec::new() });
+            self.table_started = true;
         }
         if let Some(table) = self.tables.last_mut() {
             table.lines.push(row.to_string());

@@ -3,22 +3,19 @@
 //! * Lines end in CRLF, the last one too: TNO files are CRLF, and MFeval drops the last two characters of
 //!   every line (NOTES.md section 6.4), which breaks on LF.
 //! * Values are written in the units the file was read in ([`Tyre::units`]; the [UNITS] section is written
-//!   back as read, missing base units filled in with SI spellings), so vendor keys and table sections, which
-//!   are kept in file units, stay consistent with the declared units. Each number is the shortest decimal
-//!   that reads back to the bit-identical SI value.
-//! * [MDI_HEADER] comes first (FILE_TYPE 'tir', FILE_VERSION and FILE_FORMAT 'ASCII' filled in if missing),
-//!   then [UNITS] (before [INERTIA]: MFeval takes the first MASS as the unit), then the table's sections in
-//!   table order, then other sections (vendor sections, table sections) in file order.
+//!   back as read), so vendor keys and table sections, which are kept in file units, stay consistent with
+//!   the declared units. Each number is the shortest decimal that reads back to the bit-identical SI value.
+//! * [MDI_HEADER] comes first (FILE_VERSION always written), then [UNITS] (before [INERTIA]: MFeval takes
+//!   the first MASS as the unit), then the table's sections in table order, then other sections (vendor
+//!   sections, table sections) in file order. Only texts the tyre holds are written, so a round trip keeps
+//!   them identical; [`Tyre::from_params`] supplies the standard header texts and SI [UNITS].
 //! * A table parameter is written if the file gave it ([`Tyre::given`]) or its value differs from the
 //!   default, so a defaulted parameter stays defaulted after a round trip. Text values are quoted; unknown
-//!   keys and table rows are written as read. No blank lines (MFeval refuses whitespace-only lines).
+//!   keys and table rows are written as read, each table as its own section block. No blank lines (MFeval
+//!   refuses whitespace-only lines).
 
 use crate::params::{ParamInfo, PARAMS};
-use crate::tyre::{Entry, Tyre};
-
-const HEADER_TEXTS: &[(&str, &str)] = &[("FILE_TYPE", "tir"), ("FILE_FORMAT", "ASCII")];
-const SI_UNITS: &[(&str, &str)] =
-    &[("LENGTH", "meter"), ("FORCE", "newton"), ("ANGLE", "radians"), ("MASS", "kg"), ("TIME", "second")];
+use crate::tyre::Tyre;
 
 /// The property-file text of `tyre`.
 pub(crate) fn write(tyre: &Tyre) -> String {
@@ -50,36 +47,25 @@ fn write_section(out: &mut String, tyre: &Tyre, section: &str) {
         .collect();
     let texts = tyre.texts.iter().filter(|e| e.section == section);
     lines.extend(texts.map(|e| assignment(&e.key, &format!("'{}'", e.value), None)));
-    lines.extend(filled_in(tyre, section).map(|(key, value)| assignment(key, &format!("'{value}'"), None)));
     let unknown = tyre.unknown.iter().filter(|e| e.section == section);
     lines.extend(unknown.map(|e| assignment(&e.key, &e.value, None)));
-    let tables = tyre.tables.iter().filter(|t| t.section == section);
-    lines.extend(tables.flat_map(|t| t.lines.iter().cloned()));
-    if lines.is_empty() {
-        return;
+    if !lines.is_empty() {
+        write_block(out, section, &lines);
     }
+    for table in tyre.tables.iter().filter(|t| t.section == section) {
+        write_block(out, section, &table.lines);
+    }
+}
+
+/// `[SECTION]` and its lines, after a `$---section` separator except for the first section.
+fn write_block(out: &mut String, section: &str, lines: &[String]) {
     if section != "MDI_HEADER" {
         push_line(out, &format!("${:->70}", section.to_ascii_lowercase()));
     }
     push_line(out, &format!("[{section}]"));
     for line in lines {
-        push_line(out, &line);
+        push_line(out, line);
     }
-}
-
-/// Header and unit texts the tyre lacks, with their standard (SI) values.
-fn filled_in<'a>(tyre: &'a Tyre, section: &str) -> impl Iterator<Item = (&'static str, &'static str)> + 'a {
-    let defaults = match section {
-        "MDI_HEADER" => HEADER_TEXTS,
-        "UNITS" => SI_UNITS,
-        _ => &[],
-    };
-    let section = section.to_string();
-    defaults.iter().copied().filter(move |(key, _)| !has_text(&tyre.texts, &section, key))
-}
-
-fn has_text(texts: &[Entry], section: &str, key: &str) -> bool {
-    texts.iter().any(|e| e.section == section && e.key == key)
 }
 
 /// Whether parameter `p` is written: given by the file, changed from its default, or FILE_VERSION.
