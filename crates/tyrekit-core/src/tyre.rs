@@ -109,8 +109,8 @@ impl FileFormat {
     /// The rule: the MF 5.2 / PAC2002 names (PHY3, PTX1..3, PTY1..2, Q_A1..2, LGAX, LGAY, LGAZ, LSGKP, LSGAL)
     /// belong to MF 5.0, MF 5.2 and PAC2002 files; the MF 6 additions (PKY4..7, PPX*, PPY*, PPZ*, PPMX1,
     /// QSX12..14, QDZ10..11, RBX3, RBY4, PEY5, LKYC, LKZC, LMP, NOMPRES, Q_RE0, Q_V1..2, Q_FZ2, Q_FCX, Q_FCY,
-    /// PFZ1, BOTTOM_OFFST, Q_RA*, Q_RB*, PCFX*, PCFY* and the whole [TURNSLIP_COEFFICIENTS] section; also
-    /// the pressure keys INFLPRES, PRESMIN, PRESMAX, the [STRUCTURAL] stiffnesses LONGITUDINAL_STIFFNESS and
+    /// PFZ1, BOTTOM_OFFST, Q_RA*, Q_RB*, PCFX*, PCFY* and the whole `[TURNSLIP_COEFFICIENTS]` section; also
+    /// the pressure keys INFLPRES, PRESMIN, PRESMAX, the `[STRUCTURAL]` stiffnesses LONGITUDINAL_STIFFNESS and
     /// LATERAL_STIFFNESS, and the MF 6 extensions QSX4..11 of M_x and QSY5..8 of M_y, which MF 5.2 files do not
     /// have) to MF 6.1 and 6.2 files; Q_FCY2, Q_CAM1..3 and Q_FYS1..3 to MF 6.2 files only; QBZ6, LMUV, QDRP2 and
     /// Q_FZ3 enter only the book variant of the equations and no file format defines them, so they are never
@@ -135,9 +135,9 @@ impl FileFormat {
     }
 }
 
-/// The [MDI_HEADER] texts of a property file made by [`Tyre::from_params`].
+/// The `[MDI_HEADER]` texts of a property file made by [`Tyre::from_params`].
 const HEADER_TEXTS: &[(&str, &str)] = &[("FILE_TYPE", "tir"), ("FILE_FORMAT", "ASCII")];
-/// The [UNITS] texts of a property file made by [`Tyre::from_params`].
+/// The `[UNITS]` texts of a property file made by [`Tyre::from_params`].
 const SI_UNITS: &[(&str, &str)] =
     &[("LENGTH", "meter"), ("FORCE", "newton"), ("ANGLE", "radians"), ("MASS", "kg"), ("TIME", "second")];
 
@@ -153,7 +153,7 @@ pub struct Entry {
     pub value: String,
 }
 
-/// A table section ([SHAPE], [DEFLECTION_LOAD_CURVE], [BOTTOMING_CURVE], or any block starting with a
+/// A table section (`[SHAPE]`, `[DEFLECTION_LOAD_CURVE]`, `[BOTTOMING_CURVE]`, or any block starting with a
 /// `{col1 col2}` header), kept verbatim so the writer can write it back.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Table {
@@ -178,19 +178,19 @@ pub struct Tyre {
     /// Table parameters the file gave a value, in table order. The writer writes these (and any parameter
     /// whose value differs from its default).
     pub given: Vec<&'static str>,
-    /// Quoted (text) values, in file order, e.g. FILE_TYPE, the [UNITS] keys, TYRESIDE, PROPERTY_FILE_FORMAT.
+    /// Quoted (text) values, in file order, e.g. FILE_TYPE, the `[UNITS]` keys, TYRESIDE, PROPERTY_FILE_FORMAT.
     pub texts: Vec<Entry>,
     /// Keys not in the parameter table with unquoted values (vendor keys such as IP, IP_NOM), in file order.
     pub unknown: Vec<Entry>,
     /// Table sections, verbatim, in file order.
     pub tables: Vec<Table>,
-    /// The units the file declared in [UNITS]; `params` are converted from them, the writer converts back.
+    /// The units the file declared in `[UNITS]`; `params` are converted from them, the writer converts back.
     pub units: UnitSystem,
 }
 
 impl Tyre {
     /// A tyre with `params` (MF 6.1, SI), nothing defaulted-reported, every parameter written by
-    /// [`write_tir`](crate::tir::write_tir), with the standard [MDI_HEADER] texts and an SI [UNITS] section.
+    /// [`write_tir`](crate::tir::write_tir), with the standard `[MDI_HEADER]` texts and an SI `[UNITS]` section.
     pub fn from_params(params: Params) -> Tyre {
         let text = |section: &str, (key, value): (&str, &str)| Entry {
             section: section.to_string(),
@@ -213,7 +213,7 @@ impl Tyre {
     }
 
     /// The value of a text-valued key such as TYRESIDE or PROPERTY_FILE_FORMAT, without quotes
-    /// (case-insensitive; the first such key of the file). `text("MASS")` is the [UNITS] mass unit; the
+    /// (case-insensitive; the first such key of the file). `text("MASS")` is the `[UNITS]` mass unit; the
     /// tyre mass is `params.MASS`.
     pub fn text(&self, key: &str) -> Option<&str> {
         self.texts.iter().find(|e| e.key.eq_ignore_ascii_case(key)).map(|e| e.value.as_str())

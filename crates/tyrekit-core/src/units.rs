@@ -7,7 +7,7 @@ pub enum UnitKind {
     None,
     /// Length [m].
     Length,
-    /// Force [N].
+    /// Force `[N]`.
     Force,
     /// Force per length [N/m].
     Stiffness,

@@ -5,7 +5,7 @@
 //! every malformed line is a [`TirError`] naming file, line and key. Where it deliberately differs from
 //! MFeval's reader the code cites NOTES.md section 6.4 / section 7 item 20.
 //!
-//! * [UNITS] values are unit strings; the values of the table parameters are converted to SI by their
+//! * `[UNITS]` values are unit strings; the values of the table parameters are converted to SI by their
 //!   [`UnitKind`](crate::units::UnitKind). Elsewhere a key of the parameter table is a number (a quoted
 //!   value is an error), a quoted value of any other key is kept as text ([`Tyre::text`]), and an unquoted
 //!   value of any other key is kept raw in [`Tyre::unknown`].

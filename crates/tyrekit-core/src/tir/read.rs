@@ -124,15 +124,18 @@ impl<'s> Reader<'s> {
         if section == "UNITS" {
             return self.unit(&section, key, value);
         }
-        match (params::info(key), value) {
-            (Some(info), value) => self.parameter(info, value),
-            (None, Value::Quoted(text)) => self.entry(Kind::Text, &section, key, text),
-            (None, Value::Bare(raw)) => self.entry(Kind::Unknown, &section, key, raw),
-            (None, Value::Empty) => self.entry(Kind::Unknown, &section, key, ""),
+        if let Some(info) = params::info(key) {
+            return self.parameter(info, value);
         }
+        match value {
+            Value::Quoted(text) => self.entry(Kind::Text, &section, key, text),
+            Value::Bare(raw) => self.entry(Kind::Unknown, &section, key, raw),
+            Value::Empty => self.entry(Kind::Unknown, &section, key, ""),
+        }
+        Ok(())
     }
 
-    /// A [UNITS] line: kept as text, and its unit declared. An unquoted unit is accepted with a warning; an
+    /// A `[UNITS]` line: kept as text, and its unit declared. An unquoted unit is accepted with a warning; an
     /// empty one leaves the SI unit.
     fn unit(&mut self, section: &str, key: &str, value: Value) -> Result<(), TirError> {
         let unit = match value {
@@ -147,7 +150,8 @@ impl<'s> Reader<'s> {
             }
         };
         self.units.declare(key, unit).map_err(|e| self.error(Some(key), e.to_string()))?;
-        self.entry(Kind::Text, section, key, unit)
+        self.entry(Kind::Text, section, key, unit);
+        Ok(())
     }
 
     /// A table parameter: a number; a quoted value is an error, an empty value leaves the default (warned).
@@ -173,7 +177,7 @@ impl<'s> Reader<'s> {
     }
 
     /// A text value or an unknown key, kept for writing back; a repeat in the same section replaces it.
-    fn entry(&mut self, kind: Kind, section: &str, key: &str, value: &str) -> Result<(), TirError> {
+    fn entry(&mut self, kind: Kind, section: &str, key: &str, value: &str) {
         self.note_line(format!("{section}/{key}"), key);
         let entry = Entry { section: section.to_string(), key: key.to_string(), value: value.to_string() };
         for list in [&mut self.texts, &mut self.unknown] {
@@ -183,7 +187,6 @@ impl<'s> Reader<'s> {
             Kind::Text => self.texts.push(entry),
             Kind::Unknown => self.unknown.push(entry),
         }
-        Ok(())
     }
 
     /// Remember the line of `id`; warn if it was seen before (the last one wins, as in MFeval).

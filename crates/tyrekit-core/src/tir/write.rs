@@ -2,13 +2,13 @@
 //!
 //! * Lines end in CRLF, the last one too: TNO files are CRLF, and MFeval drops the last two characters of
 //!   every line (NOTES.md section 6.4), which breaks on LF.
-//! * Values are written in the units the file was read in ([`Tyre::units`]; the [UNITS] section is written
+//! * Values are written in the units the file was read in ([`Tyre::units`]; the `[UNITS]` section is written
 //!   back as read), so vendor keys and table sections, which are kept in file units, stay consistent with
 //!   the declared units. Each number is the shortest decimal that reads back to the bit-identical SI value.
-//! * [MDI_HEADER] comes first (FILE_VERSION always written), then [UNITS] (before [INERTIA]: MFeval takes
+//! * `[MDI_HEADER]` comes first (FILE_VERSION always written), then `[UNITS]` (before `[INERTIA]`: MFeval takes
 //!   the first MASS as the unit), then the table's sections in table order, then other sections (vendor
 //!   sections, table sections) in file order. Only texts the tyre holds are written, so a round trip keeps
-//!   them identical; [`Tyre::from_params`] supplies the standard header texts and SI [UNITS].
+//!   them identical; [`Tyre::from_params`] supplies the standard header texts and SI `[UNITS]`.
 //! * A table parameter is written if the file gave it ([`Tyre::given`]) or its value differs from the
 //!   default, so a defaulted parameter stays defaulted after a round trip. Text values are quoted; unknown
 //!   keys and table rows are written as read, each table as its own section block. No blank lines (MFeval
