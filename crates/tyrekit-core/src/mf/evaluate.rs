@@ -44,6 +44,10 @@ pub struct Model {
 
 impl Model {
     /// Check `params` and `opts` and build the model.
+    ///
+    /// The loads, radius, speed and pressure that the equations divide by must be positive. A file without a
+    /// usable VERTICAL_STIFFNESS still gives forces and moments; its R_e, rho, R_l, C_z and contact patch are NaN
+    /// or infinite.
     pub fn new(params: Params, opts: Options) -> Result<Model, EvalError> {
         if opts.turn_slip {
             return Err(EvalError::Unsupported("turn slip (section 4.3.3)".into()));
@@ -54,7 +58,6 @@ impl Model {
             ("UNLOADED_RADIUS", params.UNLOADED_RADIUS),
             ("LONGVL", params.LONGVL),
             ("NOMPRES", params.NOMPRES),
-            ("VERTICAL_STIFFNESS", params.VERTICAL_STIFFNESS),
         ];
         if opts.limits {
             positive.push(("VXLOW", params.VXLOW)); // divides the low-speed factors (NOTES.md 5.2)
