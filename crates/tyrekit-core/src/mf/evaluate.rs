@@ -4,14 +4,12 @@ use super::aligning::{self, Forces};
 use super::inputs::{has_nan, prepare};
 use super::turn_slip::Zeta;
 use super::variant::{Forms, Options};
-use super::{lateral, longitudinal, overturning, rolling, vertical, Input, Output, N_OUTPUTS};
+use super::{lateral, longitudinal, turn_slip, overturning, rolling, vertical, Input, Output, N_OUTPUTS};
 use crate::params::Params;
 
 /// Why a model cannot be built or a batch cannot be evaluated.
 #[derive(Debug, Clone, PartialEq)]
 pub enum EvalError {
-    /// An option the engine does not implement yet.
-    Unsupported(String),
     /// A parameter value the equations cannot use (e.g. FNOMIN <= 0).
     InvalidParameter { name: &'static str, value: f64, why: &'static str },
     /// Batch slices of different lengths.
@@ -21,7 +19,6 @@ pub enum EvalError {
 impl std::fmt::Display for EvalError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            EvalError::Unsupported(what) => write!(f, "not supported yet: {what}"),
             EvalError::InvalidParameter { name, value, why } => write!(f, "parameter {name} = {value}: {why}"),
             EvalError::LengthMismatch { expected, name, got } => {
                 write!(f, "input {name} has {got} points, expected {expected}")
@@ -49,9 +46,6 @@ impl Model {
     /// usable VERTICAL_STIFFNESS still gives forces and moments; its R_e, rho, R_l, C_z and contact patch are NaN
     /// or infinite.
     pub fn new(params: Params, opts: Options) -> Result<Model, EvalError> {
-        if opts.turn_slip {
-            return Err(EvalError::Unsupported("turn slip (section 4.3.3)".into()));
-        }
         let mut positive = vec![
             ("FNOMIN", params.FNOMIN),
             ("LFZO", params.LFZO),
@@ -85,25 +79,31 @@ impl Model {
             return Output::nan();
         }
         let pt = prepare(self, input);
-        let z = Zeta::NONE;
+        let cz0 = vertical::pressure_stiffness(self, &pt);
+        let (omega, re) = vertical::rolling_radius(self, &pt, cz0, input.omega);
+        let mut z = if self.opts.turn_slip { turn_slip::spin(self, &pt, omega) } else { Zeta::NONE };
         let long = longitudinal::pure(self, &pt, &z);
         let lat = lateral::pure(self, &pt, pt.gamma_s, &z);
         let fx = longitudinal::g_x_alpha(self, &pt) * long.fx0; // (4.E50)
         let gyk = lateral::g_y_kappa(self, &pt, pt.gamma_s);
         let fy = gyk * lat.fy0 + lateral::s_vy_kappa(self, &pt, lat.muy, &z); // (4.E58)
-        // F_y0 at gamma* = 0 for F'_y (4.E74): computed once, and only when the camber makes it differ.
-        let fy0_flat = if pt.gamma_s == 0.0 { lat } else { lateral::pure(self, &pt, 0.0, &z) };
         let fy_prime = if self.forms.book_fy_prime {
-            lateral::g_y_kappa(self, &pt, 0.0) * fy0_flat.fy0 // (4.E74) with gamma = phi_t = 0 throughout
+            // (4.E74): G_y_kappa and F_y0 with gamma = phi_t = 0, where every zeta is 1
+            let flat = if pt.gamma_s == 0.0 && !self.opts.turn_slip { lat } else { lateral::pure(self, &pt, 0.0, &Zeta::NONE) };
+            lateral::g_y_kappa(self, &pt, 0.0) * flat.fy0
         } else {
-            gyk * fy0_flat.fy0 // MF-Tyre: G_y_kappa at the actual camber (NOTES.md 3.10 item 16)
+            // MF-Tyre: G_y_kappa at the actual camber, F_y0 at gamma* = 0 with the spin factors kept
+            // (NOTES.md 3.10 item 16, 7 item 6)
+            let flat = if pt.gamma_s == 0.0 { lat } else { lateral::pure(self, &pt, 0.0, &z) };
+            gyk * flat.fy0
         };
+        if self.opts.turn_slip {
+            turn_slip::spin_moment(self, &pt, &mut z, lat.muy, gyk);
+        }
         let torque = aligning::combined(self, &pt, &z, &Forces { fy0: &lat, fy_prime, kxk: long.kxk, fx, fy });
         let mx = overturning::mx(self, &pt, fy);
         let my = rolling::my(self, &pt, fx);
 
-        let cz0 = vertical::pressure_stiffness(self, &pt);
-        let (omega, re) = vertical::rolling_radius(self, &pt, cz0, input.omega);
         let (rho, rl, cz) = vertical::deflection(self, &pt, omega, fx, fy);
         let (two_a, two_b) = vertical::contact_patch(self, &pt, cz0);
         let (cx, cy) = vertical::carcass_stiffness(self, &pt);

@@ -21,6 +21,8 @@ pub(crate) struct Point {
     pub kappa_out: f64,
     /// Longitudinal slip of the force equations [-].
     pub kappa: f64,
+    /// tan(alpha) of the processed slip angle [-].
+    pub tan_alpha: f64,
     /// Inclination angle of the force equations [rad].
     pub gamma: f64,
     /// Turn slip after processing [1/m].
@@ -127,6 +129,7 @@ pub(crate) fn prepare(m: &Model, input: &Input) -> Point {
         kappa_in: input.kappa,
         kappa_out,
         kappa,
+        tan_alpha,
         gamma,
         phit,
         vx,

@@ -24,22 +24,34 @@ pub(crate) struct PureLateral {
     pub svy: f64,
 }
 
+/// Cornering stiffness K_y_alpha (4.E25) [N/rad] at camber `gamma_s`, with the turn-slip reduction `zeta3` (4.79).
+pub(crate) fn cornering_stiffness(m: &Model, pt: &Point, gamma_s: f64, zeta3: f64) -> f64 {
+    let p = &m.p;
+    let (fz0a, dpi) = (pt.fz0_adapted, pt.dpi);
+    p.PKY1 * fz0a * (1.0 + p.PPY1 * dpi) * (1.0 - p.PKY3 * gamma_s.abs())
+        * (p.PKY4 * ((pt.fz / fz0a) / ((p.PKY2 + p.PKY5 * gamma_s * gamma_s) * (1.0 + p.PPY2 * dpi))).atan()).sin()
+        * zeta3
+        * p.LKY // (4.E25)
+}
+
+/// Camber stiffness K_y_gamma0 (4.E30) [N/rad].
+pub(crate) fn camber_stiffness(m: &Model, pt: &Point) -> f64 {
+    let p = &m.p;
+    pt.fz * (p.PKY6 + p.PKY7 * pt.dfz) * (1.0 + p.PPY5 * pt.dpi) * p.LKYC // (4.E30)
+}
+
 /// F_y0 at camber `gamma_s` (the actual gamma*, or 0 for F'_y of (4.E74)), (4.E19)-(4.E30).
 pub(crate) fn pure(m: &Model, pt: &Point, gamma_s: f64, z: &Zeta) -> PureLateral {
     let p = &m.p;
-    let (fz, dfz, dpi, fz0a) = (pt.fz, pt.dfz, pt.dpi, pt.fz0_adapted);
+    let (fz, dfz, dpi) = (pt.fz, pt.dfz, pt.dpi);
     let g2 = gamma_s * gamma_s;
-    let kya = p.PKY1 * fz0a * (1.0 + p.PPY1 * dpi) * (1.0 - p.PKY3 * gamma_s.abs())
-        * (p.PKY4 * ((fz / fz0a) / ((p.PKY2 + p.PKY5 * g2) * (1.0 + p.PPY2 * dpi))).atan()).sin()
-        * z.z3
-        * p.LKY; // (4.E25)
+    let kya = cornering_stiffness(m, pt, gamma_s, z.z3);
     let svyg = fz * (p.PVY3 + p.PVY4 * dfz) * gamma_s * p.LKYC * pt.lmuy_prime * z.z2; // (4.E28)
-    let kyg0 = fz * (p.PKY6 + p.PKY7 * dfz) * (1.0 + p.PPY5 * dpi) * p.LKYC; // (4.E30)
-    let shy = ((p.PHY1 + p.PHY2 * dfz) * p.LHY
-        + z.z0 * (kyg0 * gamma_s - svyg) / (kya + EPS * sgn_plus(kya))
-        + z.z4
-        - 1.0)
-        * pt.ws; // (4.E27) (zeta_0 multiplies the fraction only, NOTES.md 1.1); low-speed factor (NOTES.md 5.2)
+    let kyg0 = camber_stiffness(m, pt);
+    let kya_prime = kya + EPS * sgn_plus(kya); // (4.E39)
+    let zeta4 = 1.0 + z.s_hy_phi - (1.0 - z.z0) * svyg / kya_prime; // (4.84); 1 without turn slip (zeta_0 = 1)
+    let shy = ((p.PHY1 + p.PHY2 * dfz) * p.LHY + z.z0 * (kyg0 * gamma_s - svyg) / kya_prime + zeta4 - 1.0) * pt.ws;
+    // (4.E27) (zeta_0 multiplies the fraction only, NOTES.md 1.1), (4.81); low-speed factor (NOTES.md 5.2)
     let svy = (fz * (p.PVY1 + p.PVY2 * dfz) * p.LVY * pt.lmuy_prime * z.z2 + svyg) * pt.ws; // (4.E29)
     let alpha_y = pt.alpha_s + shy; // (4.E20)
     let cy = p.PCY1 * p.LCY; // (4.E21)

@@ -338,11 +338,11 @@ fn batch_gives_the_single_point_answers_and_checks_lengths() {
 }
 
 #[test]
-fn turn_slip_is_refused_until_it_is_implemented() {
-    let opts = Options { turn_slip: true, ..Options::default() };
-    assert!(matches!(Model::new(Params::default(), opts), Err(EvalError::Unsupported(_))));
+fn parameters_the_equations_divide_by_are_checked() {
     let p = Params { FNOMIN: 0.0, ..Params::default() };
     assert!(matches!(Model::new(p, Options::default()), Err(EvalError::InvalidParameter { name: "FNOMIN", .. })));
+    let p = Params { VXLOW: f64::NAN, ..Params::default() };
+    assert!(matches!(Model::new(p, Options::default()), Err(EvalError::InvalidParameter { name: "VXLOW", .. })));
 }
 
 #[test]
@@ -366,4 +366,82 @@ fn a_linear_load_deflection_law_needs_no_quadratic_term() {
     let o = m.evaluate(&Input { p: 200000.0, ..point(4000.0, 0.0, 0.0, 0.0) });
     assert!((o.rho - 4000.0 / 250000.0).abs() < 1e-12, "rho {}", o.rho);
     assert!((o.cz - 250000.0).abs() < 1e-6, "C_z {}", o.cz);
+}
+
+fn turn_slip(limits: bool) -> Options {
+    Options { turn_slip: true, limits, ..Options::default() }
+}
+
+#[test]
+fn without_spin_turn_slip_changes_nothing() {
+    // Section 4.3.3: at phi = 0 every zeta is 1 (gamma = phi_t = 0 gives phi = 0 in (4.76)).
+    for variant in [Variant::MfTyre, Variant::Book] {
+        let off = Model::new(reference_like(), Options { variant, ..Options::default() }).unwrap();
+        let on = Model::new(reference_like(), Options { variant, turn_slip: true, ..Options::default() }).unwrap();
+        for (kappa, alpha) in [(0.0, 0.0), (0.1, 0.0), (0.0, -0.1), (-0.2, 0.15)] {
+            let a = off.evaluate(&point(4500.0, kappa, alpha, 0.0)).to_array();
+            let b = on.evaluate(&point(4500.0, kappa, alpha, 0.0)).to_array();
+            for (i, (x, y)) in a.iter().zip(&b).enumerate() {
+                assert!(y.is_finite() && (x - y).abs() <= 1e-12 * x.abs() + 1e-12, "{variant:?} {}: {x} vs {y}", OUTPUT_NAMES[i]);
+            }
+        }
+    }
+}
+
+#[test]
+fn side_force_vanishes_as_the_path_radius_goes_to_zero() {
+    // (4.77), (4.79): zeta_2 and zeta_3 fall to 0 as phi grows without bound, so F_y vanishes.
+    let m = Model::new(reference_like(), turn_slip(false)).unwrap();
+    for alpha in [-0.1, 0.05, 0.2] {
+        let straight = m.evaluate(&point(4500.0, 0.0, alpha, 0.0)).fy;
+        let tight = m.evaluate(&Input { phit: 1e7, ..point(4500.0, 0.0, alpha, 0.0) }).fy;
+        assert!(tight.abs() < 1e-3 * straight.abs(), "alpha {alpha}: {tight} vs {straight}");
+    }
+}
+
+#[test]
+fn peak_spin_torque_tends_to_its_asymptote_and_starts_with_the_camber_torque_stiffness() {
+    let m = Model::new(reference_like(), turn_slip(false)).unwrap();
+    let p = &m.p;
+    let d_r_phi = |phit: f64| {
+        let input = Input { phit, ..point(4500.0, 0.0, 0.0, 0.0) };
+        let pt = prepare(&m, &input);
+        let mut z = turn_slip::spin(&m, &pt, 0.0);
+        let muy = lateral::pure(&m, &pt, 0.0, &z).muy;
+        turn_slip::spin_moment(&m, &pt, &mut z, muy, 1.0);
+        (z.z8 - 1.0, muy, pt.dfz) // (4.92)
+    };
+    // (4.95): M_z_phi_inf = q_Crphi1 mu_y R_o F_z sqrt(F_z/F'_zo) lambda_Mphi, reached as R -> 0 (phi_t -> inf).
+    let (peak, muy, _) = d_r_phi(1e9);
+    let fz = 4500.0;
+    let asymptote = p.QCRP1 * muy * p.UNLOADED_RADIUS * fz * (fz / p.FNOMIN).sqrt() * p.LMP;
+    assert!((peak.abs() - asymptote).abs() < 1e-6 * asymptote, "{peak} vs {asymptote}"); // sign of K_zgammar0 phi
+    // (4.93), (4.98), (4.99): slope at phi_t = 0 is B C D = K_zgammar0 / (1 - eps_gamma), K_zgammar0 as printed.
+    let (small, _, dfz) = d_r_phi(1e-7);
+    let kz_gamma_r0 = fz * p.UNLOADED_RADIUS * (p.QDZ8 + p.QDZ9 * dfz) * p.LKZC; // (4.99) at gamma = 0
+    let expected = kz_gamma_r0 / (1.0 - p.PECP1 * (1.0 + p.PECP2 * dfz));
+    let slope = small / (p.UNLOADED_RADIUS * 1e-7);
+    assert!((slope - expected).abs() < 1e-5 * expected.abs(), "{slope} vs {expected}");
+}
+
+#[test]
+fn turn_slip_stays_finite_where_mfeval_divides_by_zero() {
+    // MFeval: NaN at V_x = 0 (sgn 0 in D_Hyphi), at zero load, and a complex arccos when the argument of (4.104)
+    // exceeds 1 (NOTES.md 7 items 2, 3). The seed's epsilon_r and its "argument < 1" keep these finite.
+    for variant in [Variant::MfTyre, Variant::Book] {
+        for limits in [true, false] {
+            let m = Model::new(reference_like(), Options { variant, limits, turn_slip: true, ..Options::default() }).unwrap();
+            for vx in [0.0, 0.3, 20.0, -5.0] {
+                for phit in [-10.0, -0.5, 0.0, 0.02, 3.0, 1e3] {
+                    for (fz, alpha) in [(0.0, 0.1), (4500.0, 0.0), (4500.0, 1.2), (8000.0, -0.3)] {
+                        let o = m.evaluate(&Input { vx, phit, ..point(fz, 0.05, alpha, 0.03) });
+                        for (i, v) in o.to_array().iter().enumerate() {
+                            let vertical = matches!(OUTPUT_NAMES[i], "cz" | "rho" | "rl");
+                            assert!(v.is_finite() || vertical, "{variant:?} {limits} vx {vx} phit {phit} fz {fz}: {}", OUTPUT_NAMES[i]);
+                        }
+                    }
+                }
+            }
+        }
+    }
 }

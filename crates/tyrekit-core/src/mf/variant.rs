@@ -46,7 +46,7 @@ pub struct Options {
     pub camber: CamberInput,
     /// Clip inputs to the file's ranges and use the low-speed model below VXLOW (NOTES.md section 5).
     pub limits: bool,
-    /// Turn-slip extension of section 4.3.3 (the zeta factors); off means every zeta is 1.
+    /// Turn-slip and spin extension of section 4.3.3 (the zeta factors); off means every zeta is 1.
     pub turn_slip: bool,
 }
 
@@ -106,7 +106,8 @@ pub(crate) struct Forms {
     pub book_alpha_eq: bool,
     /// [15] s of (4.E76): F_y/F'_zo and gamma* (book) or F_y/F_zo and gamma (MF-Tyre).
     pub book_s: bool,
-    /// [16] F'_y of (4.E74): G_ykappa and F_y0 both at gamma = 0 (book) or G_ykappa at the actual gamma* (MF-Tyre).
+    /// [16] F'_y of (4.E74): G_ykappa and F_y0 both at gamma = phi_t = 0, i.e. without spin (book), or G_ykappa at
+    /// the actual gamma* and F_y0 at gamma* = 0 with the turn-slip factors kept (MF-Tyre, NOTES.md 7 item 6).
     pub book_fy_prime: bool,
     /// [17] M_x: (4.E69) as printed (book) or with q_sx12..14 and the F_z taper below FZMIN (MF-Tyre).
     pub book_mx: bool,
@@ -114,6 +115,12 @@ pub(crate) struct Forms {
     pub book_my: bool,
     /// [19] (4.E68) with the camber term q_Fz3 gamma^2 (book) or without (MF-Tyre 6.1).
     pub fz_camber_term: bool,
+    /// [20] V'_c of the spin (4.76): V_c + epsilon_V (book 4.E6a) or V_c above VXLOW and VXLOW sgn+(V_x) below
+    /// (MF-Tyre, NOTES.md 3.8).
+    pub book_spin_speed: bool,
+    /// [21, 22] Peak spin torque: (4.93) of the spin phi with E_Drphi and mu_y in (4.95) (book), or of the turn slip
+    /// phi_t without E and with |mu_y| (MF-Tyre, NOTES.md 3.7, 7 item 4).
+    pub book_spin_moment: bool,
 }
 
 impl Forms {
@@ -136,6 +143,8 @@ impl Forms {
             book_mx: book,
             book_my: book,
             fz_camber_term: book,
+            book_spin_speed: book,
+            book_spin_moment: book,
         }
     }
 }
