@@ -1,3 +1,346 @@
+//! PyO3 bindings of tyrekit-core, imported as `tyrekit._core`.
+//!
+//! Thin on purpose: arrays in, arrays out. Every core error is turned into a Python exception in one
+//! place ([`tir_error`], [`eval_error`]), option strings are turned into core [`Options`] in one place
+//! ([`options_from`]), and nothing here panics across the boundary.
+
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray2, PyReadonlyArray1};
+use pyo3::exceptions::{PyKeyError, PyNotImplementedError, PyOSError, PyValueError};
 use pyo3::prelude::*;
+use pyo3::types::PyTuple;
+use std::path::{Path, PathBuf};
+use tyrekit_core::mf::{
+    evaluate_batch, BatchInput, CamberInput, EvalError, Model, Options, SlipAngleInput, N_OUTPUTS,
+    OUTPUT_NAMES, OUTPUT_UNITS,
+};
+use tyrekit_core::params::PARAMS;
+use tyrekit_core::tir::{read_tir, parse_tir, write_tir, TirError as CoreTirError};
+use tyrekit_core::tyre::{FileFormat, Tyre};
+use tyrekit_core::units::UnitKind;
+
+pyo3::create_exception!(
+    tyrekit,
+    TirError,
+    PyValueError,
+    "A tyre property file that cannot be read; attributes `file`, `line` (1-based or None) and `key` (or None)."
+);
+
+/// Accepted values of the `variant` option.
+const VARIANTS: &[&str] = &["mf-tyre", "book"];
+/// Accepted values of the `slip_angle` option.
+const SLIP_ANGLE_INPUTS: &[&str] = &["angle", "tangent"];
+/// Accepted values of the `camber` option.
+const CAMBER_INPUTS: &[&str] = &["angle", "sine"];
+
+/// The Python exception for a core reader error, with `file`, `line`, `key` set.
+fn tir_error(py: Python<'_>, e: &CoreTirError) -> PyErr {
+    let err = TirError::new_err(e.to_string());
+    let value = err.value(py);
+    let attrs = value
+        .setattr("file", e.file.as_str())
+        .and_then(|_| value.setattr("line", e.line))
+        .and_then(|_| value.setattr("key", e.key.as_deref()))
+        .and_then(|_| value.setattr("message", e.message.as_str()));
+    match attrs {
+        Ok(()) => err,
+        Err(setattr_failed) => setattr_failed,
+    }
+}
+
+/// The Python exception for a core evaluation error.
+fn eval_error(e: &EvalError) -> PyErr {
+    match e {
+        EvalError::Unsupported(_) => PyNotImplementedError::new_err(e.to_string()),
+        EvalError::InvalidParameter { .. } | EvalError::LengthMismatch { .. } => PyValueError::new_err(e.to_string()),
+    }
+}
+
+/// OSError (FileNotFoundError, PermissionError, ... by errno) naming the file.
+fn io_error(path: &Path, e: &std::io::Error) -> PyErr {
+    let file = path.display().to_string();
+    match e.raw_os_error() {
+        Some(errno) => {
+            let text = e.to_string();
+            let strerror = text.split(" (os error").next().unwrap_or(&text).to_owned();
+            PyOSError::new_err((errno, strerror, file))
+        }
+        None => PyOSError::new_err(format!("{file}: {e}")),
+    }
+}
+
+/// ValueError naming the option, the bad value and the valid ones.
+fn bad_option(option: &str, value: &str, valid: &[&str]) -> PyErr {
+    PyValueError::new_err(format!("{option}={value:?} is not one of {}", quoted(valid)))
+}
+
+fn quoted(items: &[&str]) -> String {
+    items.iter().map(|s| format!("{s:?}")).collect::<Vec<_>>().join(", ")
+}
+
+/// The one mapping from option strings to core [`Options`]. `slip_angle` and `camber` default to the
+/// variant's own forms (angle/angle for mf-tyre, tangent/sine for book).
+fn options_from(
+    variant: &str,
+    slip_angle: Option<&str>,
+    camber: Option<&str>,
+    limits: bool,
+    turn_slip: bool,
+) -> PyResult<Options> {
+    let mut opts = match variant {
+        "mf-tyre" => Options::default(),
+        "book" => Options::book(),
+        other => return Err(bad_option("variant", other, VARIANTS)),
+    };
+    if let Some(s) = slip_angle {
+        opts.slip_angle = match s {
+            "angle" => SlipAngleInput::Angle,
+            "tangent" => SlipAngleInput::Tangent,
+            other => return Err(bad_option("slip_angle", other, SLIP_ANGLE_INPUTS)),
+        };
+    }
+    if let Some(c) = camber {
+        opts.camber = match c {
+            "angle" => CamberInput::Angle,
+            "sine" => CamberInput::Sine,
+            other => return Err(bad_option("camber", other, CAMBER_INPUTS)),
+        };
+    }
+    opts.limits = limits;
+    opts.turn_slip = turn_slip;
+    Ok(opts)
+}
+
+/// The data of a 1-D float64 array, or ValueError if it is not contiguous.
+fn contiguous<'a>(name: &str, a: &'a PyReadonlyArray1<'_, f64>) -> PyResult<&'a [f64]> {
+    a.as_slice().map_err(|_| PyValueError::new_err(format!("input {name} must be a contiguous float64 array")))
+}
+
+/// Levenshtein distance, for suggesting parameter names.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diagonal = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let above = row[j + 1];
+            row[j + 1] = (above + 1).min(row[j] + 1).min(diagonal + usize::from(ca != *cb));
+            diagonal = above;
+        }
+    }
+    row[b.len()]
+}
+
+/// KeyError for an unknown parameter name, listing up to three close names.
+fn unknown_parameter(name: &str) -> PyErr {
+    let upper = name.to_ascii_uppercase();
+    let mut close: Vec<(usize, &str)> = PARAMS
+        .iter()
+        .map(|p| (edit_distance(&upper, p.name), p.name))
+        .filter(|(d, _)| *d <= 2)
+        .collect();
+    close.sort();
+    let names: Vec<&str> = close.iter().take(3).map(|(_, n)| *n).collect();
+    if names.is_empty() {
+        PyKeyError::new_err(format!("unknown parameter {name:?}"))
+    } else {
+        PyKeyError::new_err(format!("unknown parameter {name:?}; close names: {}", names.join(", ")))
+    }
+}
+
+fn format_name(format: FileFormat) -> &'static str {
+    match format {
+        FileFormat::Mf61 => "mf61",
+        FileFormat::Mf62 => "mf62",
+        FileFormat::Mf52 => "mf52",
+        FileFormat::Mf50 => "mf50",
+        FileFormat::Pac2002 => "pac2002",
+    }
+}
+
+fn unit_name(unit: UnitKind) -> &'static str {
+    match unit {
+        UnitKind::None => "-",
+        UnitKind::Length => "m",
+        UnitKind::Force => "N",
+        UnitKind::Stiffness => "N/m",
+        UnitKind::Damping => "N s/m",
+        UnitKind::TorsionalStiffness => "N m/rad",
+        UnitKind::Pressure => "Pa",
+        UnitKind::Speed => "m/s",
+        UnitKind::Angle => "rad",
+        UnitKind::Mass => "kg",
+        UnitKind::Inertia => "kg m^2",
+        UnitKind::Acceleration => "m/s^2",
+        UnitKind::Time => "s",
+        UnitKind::Frequency => "Hz",
+        UnitKind::InvLength => "1/m",
+        UnitKind::InvLength2 => "1/m^2",
+    }
+}
+
+/// A loaded tyre property file (use `tyrekit.Tyre`, which wraps this).
+#[pyclass(name = "_Tyre", module = "tyrekit._core")]
+#[derive(Clone)]
+struct PyTyre {
+    inner: Tyre,
+}
+
+#[pymethods]
+impl PyTyre {
+    /// Read the property file at `path`. OSError if it cannot be opened, TirError if it cannot be parsed.
+    #[staticmethod]
+    fn from_path(py: Python<'_>, path: PathBuf) -> PyResult<PyTyre> {
+        std::fs::metadata(&path).map_err(|e| io_error(&path, &e))?;
+        read_tir(&path).map(|inner| PyTyre { inner }).map_err(|e| tir_error(py, &e))
+    }
+
+    /// Parse property-file text; `source` names it in errors.
+    #[staticmethod]
+    #[pyo3(signature = (text, source = "<string>"))]
+    fn from_text(py: Python<'_>, text: &str, source: &str) -> PyResult<PyTyre> {
+        parse_tir(text, source).map(|inner| PyTyre { inner }).map_err(|e| tir_error(py, &e))
+    }
+
+    /// A tyre with every parameter at its table default.
+    #[staticmethod]
+    fn defaults() -> PyTyre {
+        PyTyre { inner: Tyre::from_params(Default::default()) }
+    }
+
+    /// The value of parameter `name` (case-insensitive) in SI units; KeyError if unknown.
+    fn get(&self, name: &str) -> PyResult<f64> {
+        self.inner.params.get(name).ok_or_else(|| unknown_parameter(name))
+    }
+
+    /// Set parameter `name` (case-insensitive) in SI units; KeyError if unknown.
+    fn set(&mut self, name: &str, value: f64) -> PyResult<()> {
+        if self.inner.params.set(name, value) {
+            Ok(())
+        } else {
+            Err(unknown_parameter(name))
+        }
+    }
+
+    /// Names of the parameters the file lacked, which took their table default.
+    #[getter]
+    fn defaulted(&self) -> Vec<&'static str> {
+        self.inner.defaulted.clone()
+    }
+
+    /// Non-fatal findings of the reader, each naming its line.
+    #[getter]
+    fn warnings(&self) -> Vec<String> {
+        self.inner.warnings.clone()
+    }
+
+    /// Magic Formula version of the file: "mf61", "mf62", "mf52", "mf50" or "pac2002".
+    #[getter]
+    fn format(&self) -> &'static str {
+        format_name(self.inner.format)
+    }
+
+    /// The value of a text-valued key such as TYRESIDE, without quotes, or None.
+    fn text(&self, key: &str) -> Option<String> {
+        self.inner.text(key).map(str::to_owned)
+    }
+
+    /// The property-file text of this tyre.
+    fn to_tir_string(&self) -> String {
+        write_tir(&self.inner)
+    }
+
+    /// Write the property file to `path`.
+    fn write_tir(&self, path: PathBuf) -> PyResult<()> {
+        std::fs::write(&path, write_tir(&self.inner)).map_err(|e| io_error(&path, &e))
+    }
+
+    /// Evaluate the steady-state model at N points given as contiguous float64 1-D arrays of equal length
+    /// (SI units, ISO-W axes); returns an (N, 29) float64 array in OUTPUT_NAMES order.
+    #[pyo3(signature = (fz, kappa, alpha, gamma, phit, vx, p, omega = None, *, variant = "mf-tyre",
+                        slip_angle = None, camber = None, limits = true, turn_slip = false))]
+    #[allow(clippy::too_many_arguments)]
+    fn evaluate<'py>(
+        &self,
+        py: Python<'py>,
+        fz: PyReadonlyArray1<'py, f64>,
+        kappa: PyReadonlyArray1<'py, f64>,
+        alpha: PyReadonlyArray1<'py, f64>,
+        gamma: PyReadonlyArray1<'py, f64>,
+        phit: PyReadonlyArray1<'py, f64>,
+        vx: PyReadonlyArray1<'py, f64>,
+        p: PyReadonlyArray1<'py, f64>,
+        omega: Option<PyReadonlyArray1<'py, f64>>,
+        variant: &str,
+        slip_angle: Option<&str>,
+        camber: Option<&str>,
+        limits: bool,
+        turn_slip: bool,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let opts = options_from(variant, slip_angle, camber, limits, turn_slip)?;
+        let model = Model::new(self.inner.params.clone(), opts).map_err(|e| eval_error(&e))?;
+        let omega_slice = match &omega {
+            Some(w) => Some(contiguous("omega", w)?),
+            None => None,
+        };
+        let batch = BatchInput {
+            fz: contiguous("fz", &fz)?,
+            kappa: contiguous("kappa", &kappa)?,
+            alpha: contiguous("alpha", &alpha)?,
+            gamma: contiguous("gamma", &gamma)?,
+            phit: contiguous("phit", &phit)?,
+            vx: contiguous("vx", &vx)?,
+            p: contiguous("p", &p)?,
+            omega: omega_slice,
+        };
+        let n = batch.fz.len();
+        let rows = py
+            .detach(|| {
+                let mut rows = vec![[0.0; N_OUTPUTS]; n];
+                evaluate_batch(&model, &batch, &mut rows).map(|()| rows)
+            })
+            .map_err(|e| eval_error(&e))?;
+        let flat: Vec<f64> = rows.into_iter().flatten().collect();
+        let table = Array2::from_shape_vec((n, N_OUTPUTS), flat)
+            .map_err(|e| PyValueError::new_err(format!("output shape: {e}")))?;
+        Ok(table.into_pyarray(py))
+    }
+
+    fn __repr__(&self) -> String {
+        format!("_Tyre(format={:?}, FNOMIN={})", format_name(self.inner.format), self.inner.params.FNOMIN)
+    }
+}
+
+/// Check option strings as `evaluate` would, without evaluating (raises ValueError / NotImplementedError).
+#[pyfunction]
+#[pyo3(signature = (variant = "mf-tyre", slip_angle = None, camber = None, limits = true, turn_slip = false))]
+fn check_options(
+    variant: &str,
+    slip_angle: Option<&str>,
+    camber: Option<&str>,
+    limits: bool,
+    turn_slip: bool,
+) -> PyResult<()> {
+    let opts = options_from(variant, slip_angle, camber, limits, turn_slip)?;
+    Model::new(Default::default(), opts).map(|_| ()).map_err(|e| eval_error(&e))
+}
+
 #[pymodule]
-fn _core(_m: &Bound<'_, PyModule>) -> PyResult<()> { Ok(()) }
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add_class::<PyTyre>()?;
+    m.add_function(wrap_pyfunction!(check_options, m)?)?;
+    m.add("TirError", py.get_type::<TirError>())?;
+    m.add("OUTPUT_NAMES", PyTuple::new(py, OUTPUT_NAMES)?)?;
+    m.add("OUTPUT_UNITS", PyTuple::new(py, OUTPUT_UNITS)?)?;
+    m.add("VARIANTS", PyTuple::new(py, VARIANTS)?)?;
+    m.add("SLIP_ANGLE_INPUTS", PyTuple::new(py, SLIP_ANGLE_INPUTS)?)?;
+    m.add("CAMBER_INPUTS", PyTuple::new(py, CAMBER_INPUTS)?)?;
+    let rows = PARAMS
+        .iter()
+        .map(|r| (r.name, r.section, r.default, unit_name(r.unit), r.used, r.meaning).into_pyobject(py))
+        .collect::<PyResult<Vec<_>>>()?;
+    m.add("PARAMETERS", PyTuple::new(py, rows)?)?;
+    Ok(())
+}

@@ -1,0 +1,41 @@
+"""tyrekit: Magic Formula tyre models with a compiled core.
+
+>>> import numpy as np, tyrekit
+>>> tyre = tyrekit.read_tir("examples/MagicFormula61_Parameters.tir")   # doctest: +SKIP
+>>> out = tyre.steady_state(4000.0, alpha=np.radians([-4.0, 0.0, 4.0]))  # doctest: +SKIP
+>>> out.fy, out.mz                                                       # doctest: +SKIP
+
+Axes are ISO-W (TYDEX W-axis, contact point), units SI throughout.
+"""
+
+from __future__ import annotations
+
+from importlib.metadata import PackageNotFoundError, version
+
+from tyrekit._core import OUTPUT_NAMES, OUTPUT_UNITS, TirError
+from tyrekit.figures import KeyFigures, key_figures
+from tyrekit.compat import MFEVAL_COLUMNS, mfeval
+from tyrekit.result import SteadyState
+from tyrekit.tyre import PARAMETERS, ParamInfo, Params, Tyre, parse_tir, read_tir
+
+try:
+    __version__ = version("tyrekit")
+except PackageNotFoundError:
+    __version__ = "unknown"
+
+__all__ = [
+    "KeyFigures",
+    "MFEVAL_COLUMNS",
+    "OUTPUT_NAMES",
+    "OUTPUT_UNITS",
+    "PARAMETERS",
+    "ParamInfo",
+    "Params",
+    "SteadyState",
+    "TirError",
+    "Tyre",
+    "key_figures",
+    "mfeval",
+    "parse_tir",
+    "read_tir",
+]

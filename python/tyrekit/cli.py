@@ -1,0 +1,238 @@
+"""The ``tyrekit`` command line: ``tyrekit eval`` and ``tyrekit info``.
+
+The only module of the package that prints or exits. User mistakes print one line,
+``tyrekit: error: ...``, to stderr and exit with status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import sys
+from typing import Dict, List, Optional, Sequence, TextIO, Tuple
+
+import numpy as np
+import numpy.typing as npt
+
+from tyrekit import _core
+from tyrekit._core import TirError
+from tyrekit.figures import ALPHA_RANGE_DEG, KAPPA_RANGE, key_figures
+from tyrekit.tyre import Tyre, read_tir
+
+PROG = "tyrekit"
+INPUT_COLUMNS = ("fz", "kappa", "alpha", "gamma", "phit", "vx", "p", "omega")
+"""Columns an input CSV may have (case-insensitive); only fz is required."""
+INPUT_UNITS = {"fz": "N", "kappa": "-", "alpha": "rad", "gamma": "rad", "phit": "1/m", "vx": "m/s", "p": "Pa",
+               "omega": "rad/s"}
+CHUNK_ROWS = 200_000
+"""Rows evaluated per call of the core during ``eval`` (a progress line follows each on a terminal)."""
+EXIT_USER_ERROR = 2
+
+EVAL_EPILOG = """\
+input CSV: a header line naming the columns, then one point per line. Columns (any order, any case):
+  fz [N] (required), kappa [-], alpha [rad], gamma [rad], phit [1/m], vx [m/s], p [Pa], omega [rad/s].
+  Missing columns default to kappa = alpha = gamma = phit = 0, vx = LONGVL, p = INFLPRES of the file,
+  omega estimated from (1 + kappa) vx / Re.
+output CSV: the input columns, renamed NAME_in, then the 29 outputs (fx fy fz mx my mz kappa ... kya kxk),
+  ISO-W axes, SI units, floats written in full precision.
+
+example:
+  tyrekit eval examples/MagicFormula61_Parameters.tir --input examples/points.csv --output out.csv
+"""
+
+INFO_EPILOG = """\
+example:
+  tyrekit info examples/MagicFormula61_Parameters.tir
+"""
+
+
+class UserError(Exception):
+    """A mistake in the command's input; reported as one line, exit status 2."""
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of the ``tyrekit`` command."""
+    parser = argparse.ArgumentParser(
+        prog=PROG,
+        description="Magic Formula tyre models: evaluate a .tir property file, or summarise one.",
+        epilog="example:\n  tyrekit info examples/MagicFormula61_Parameters.tir\n"
+        "  tyrekit eval examples/MagicFormula61_Parameters.tir --input examples/points.csv --output out.csv",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    ev = commands.add_parser(
+        "eval",
+        help="evaluate steady-state forces and moments at the points of a CSV file",
+        description="Evaluate the steady-state Magic Formula model of TIR at every point of a CSV file.",
+        epilog=EVAL_EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    ev.add_argument("tir", metavar="TIR", help="tyre property file (.tir)")
+    ev.add_argument("--input", "-i", required=True, metavar="CSV", help="points to evaluate (see below)")
+    ev.add_argument("--output", "-o", required=True, metavar="CSV", help="where to write the results")
+    ev.add_argument("--variant", choices=_core.VARIANTS, default="mf-tyre",
+                    help="equation set (default mf-tyre: the forms of TNO's MF-Tyre 6.1.2 solver)")
+    ev.add_argument("--slip-angle", choices=_core.SLIP_ANGLE_INPUTS, default=None,
+                    help="alpha* = alpha (angle) or tan(alpha) sgn(vx) (tangent); default: the variant's")
+    ev.add_argument("--camber", choices=_core.CAMBER_INPUTS, default=None,
+                    help="gamma* = gamma (angle) or sin(gamma) (sine); default: the variant's")
+    ev.add_argument("--no-limits", action="store_true",
+                    help="do not clip inputs to the file's ranges nor use the low-speed model")
+    ev.add_argument("--turn-slip", action="store_true", help="turn-slip extension (not implemented yet)")
+    ev.add_argument("--degrees", action="store_true", help="alpha and gamma columns are in degrees")
+    ev.set_defaults(run=run_eval)
+
+    info = commands.add_parser(
+        "info",
+        help="summarise a property file: format, nominal figures, stiffnesses, peak friction",
+        description="Summarise TIR: file format, FITTYP, TYRESIDE, FNOMIN, R0, slip stiffnesses and peak "
+        "friction at the nominal load, speed and pressure, defaulted parameters and reader warnings.",
+        epilog=INFO_EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    info.add_argument("tir", metavar="TIR", help="tyre property file (.tir)")
+    info.set_defaults(run=run_info)
+    return parser
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    """Run the command line with ``argv`` (default ``sys.argv[1:]``); returns the exit status."""
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.run(args))
+    except (UserError, TirError, OSError, ValueError, NotImplementedError) as e:
+        print(f"{PROG}: error: {_one_line(e)}", file=sys.stderr)
+        return EXIT_USER_ERROR
+
+
+def _one_line(e: BaseException) -> str:
+    return " ".join(str(e).split()) or type(e).__name__
+
+
+def run_eval(args: argparse.Namespace) -> int:
+    """``tyrekit eval``."""
+    options = {
+        "variant": args.variant,
+        "slip_angle": args.slip_angle,
+        "camber": args.camber,
+        "limits": not args.no_limits,
+        "turn_slip": args.turn_slip,
+    }
+    _core.check_options(**options)
+    tyre = read_tir(args.tir)
+    names, table = read_points(args.input)
+    columns = _inputs_of(tyre, names, table, degrees=args.degrees)
+    n = table.shape[0]
+    outputs = np.empty((n, len(_core.OUTPUT_NAMES)))
+    progress = sys.stderr.isatty() and n > CHUNK_ROWS
+    for start in range(0, n, CHUNK_ROWS):
+        part = slice(start, min(start + CHUNK_ROWS, n))
+        chunk = {k: np.ascontiguousarray(v[part]) for k, v in columns.items()}
+        outputs[part] = tyre._evaluate(
+            chunk["fz"], chunk["kappa"], chunk["alpha"], chunk["gamma"], chunk["phit"], chunk["vx"], chunk["p"],
+            omega=chunk.get("omega"), **options,
+        )
+        if progress:
+            print(f"\r{PROG}: evaluated {part.stop}/{n} points", end="", file=sys.stderr, flush=True)
+    if progress:
+        print(file=sys.stderr)
+    with open(args.output, "w", newline="") as f:
+        write_results(f, names, table, outputs)
+    return 0
+
+
+def read_points(path: str) -> Tuple[List[str], npt.NDArray[np.float64]]:
+    """The lower-cased column names and the (N, columns) values of an input CSV; UserError naming the line."""
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        try:
+            header = next(reader, None)
+            if header is None:
+                raise UserError(f"{path}: empty file; expected a header line naming columns such as fz,kappa,alpha")
+            names = [h.strip().lower() for h in header]
+            _check_header(path, names)
+            rows: List[List[float]] = []
+            for row in reader:
+                if not any(cell.strip() for cell in row):
+                    continue
+                rows.append(_parse_row(path, reader.line_num, names, row))
+        except csv.Error as e:
+            raise UserError(f"{path}:{reader.line_num}: {e}") from e
+    return names, np.array(rows, dtype=np.float64).reshape(len(rows), len(names))
+
+
+def _check_header(path: str, names: List[str]) -> None:
+    for name in names:
+        if name not in INPUT_COLUMNS:
+            raise UserError(f"{path}:1: unknown column {name!r}; known columns: {', '.join(INPUT_COLUMNS)}")
+        if names.count(name) > 1:
+            raise UserError(f"{path}:1: column {name!r} appears more than once")
+    if "fz" not in names:
+        raise UserError(f"{path}:1: no fz column (normal load [N] is required)")
+
+
+def _parse_row(path: str, line: int, names: List[str], row: List[str]) -> List[float]:
+    if len(row) != len(names):
+        raise UserError(f"{path}:{line}: {len(row)} fields, but the header names {len(names)} columns")
+    values = []
+    for name, cell in zip(names, row):
+        try:
+            values.append(float(cell))
+        except ValueError:
+            raise UserError(f"{path}:{line}: column {name}: not a number: {cell.strip()!r}") from None
+    return values
+
+
+def _inputs_of(
+    tyre: Tyre, names: List[str], table: npt.NDArray[np.float64], *, degrees: bool
+) -> Dict[str, npt.NDArray[np.float64]]:
+    """Every input column in SI units, missing ones at their defaults."""
+    n = table.shape[0]
+    params = tyre.params
+    defaults = {"kappa": 0.0, "alpha": 0.0, "gamma": 0.0, "phit": 0.0, "vx": params["LONGVL"],
+                "p": params["INFLPRES"]}
+    columns = {name: np.ascontiguousarray(table[:, j]) for j, name in enumerate(names)}
+    for name, value in defaults.items():
+        columns.setdefault(name, np.full(n, value))
+    if degrees:
+        columns["alpha"] = np.radians(columns["alpha"])
+        columns["gamma"] = np.radians(columns["gamma"])
+    return columns
+
+
+def write_results(
+    f: TextIO, names: List[str], inputs: npt.NDArray[np.float64], outputs: npt.NDArray[np.float64]
+) -> None:
+    """Write the input columns (as NAME_in) and the outputs as CSV, floats in full precision."""
+    f.write(",".join([f"{name}_in" for name in names] + list(_core.OUTPUT_NAMES)) + "\n")
+    for given, result in zip(inputs.tolist(), outputs.tolist()):
+        f.write(",".join(map(repr, given + result)) + "\n")
+
+
+def run_info(args: argparse.Namespace) -> int:
+    """``tyrekit info``."""
+    tyre = read_tir(args.tir)
+    params = tyre.params
+    figures = key_figures(tyre)
+    lines = [
+        f"file            {args.tir}",
+        f"format          {tyre.format} (PROPERTY_FILE_FORMAT {tyre.text('PROPERTY_FILE_FORMAT')}, "
+        f"FILE_VERSION {params['FILE_VERSION']:g})",
+        f"FITTYP          {params['FITTYP']:g}",
+        f"TYRESIDE        {tyre.text('TYRESIDE')}",
+        f"FNOMIN          {params['FNOMIN']:g} N",
+        f"R0              {params['UNLOADED_RADIUS']:g} m",
+        f"at Fz = FNOMIN = {figures.fz:g} N, Vx = LONGVL = {figures.vx:g} m/s, p = INFLPRES = {figures.p:g} Pa:",
+        f"  Kxk           {figures.kxk:.6g} N",
+        f"  Kya           {figures.kya:.6g} N/rad ({figures.kya_per_deg:.6g} N/deg)",
+        f"  peak mu_x     {figures.mux_peak:.4f} at kappa = {figures.kappa_at_mux_peak:.4f} "
+        f"(searched kappa {KAPPA_RANGE[0]:g}..{KAPPA_RANGE[1]:g}, alpha = 0)",
+        f"  peak mu_y     {figures.muy_peak:.4f} at alpha = {np.degrees(figures.alpha_at_muy_peak):.3f} deg "
+        f"(searched alpha {ALPHA_RANGE_DEG[0]:g}..{ALPHA_RANGE_DEG[1]:g} deg, kappa = 0)",
+        f"defaulted       {len(tyre.defaulted)}: {', '.join(tyre.defaulted) or '-'}",
+        f"warnings        {len(tyre.warnings)}",
+    ]
+    lines += [f"  {w}" for w in tyre.warnings]
+    print("\n".join(lines))
+    return 0

@@ -1,0 +1,243 @@
+"""Tyre property files and the steady-state Magic Formula evaluation."""
+
+from __future__ import annotations
+
+import os
+from typing import Iterator, NamedTuple, Optional, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+from tyrekit import _core
+from tyrekit.result import SteadyState
+
+PathLike = Union[str, "os.PathLike[str]"]
+ArrayLike = npt.ArrayLike
+
+
+class ParamInfo(NamedTuple):
+    """One row of the parameter table (crates/tyrekit-core/src/params.rs)."""
+
+    name: str
+    """.tir key, upper case."""
+    section: str
+    """.tir section, without brackets."""
+    default: float
+    """Value used when a file lacks the key, SI units."""
+    unit: str
+    """SI unit of the value ("-" for dimensionless)."""
+    used: bool
+    """Whether the steady-state equations read the parameter."""
+    meaning: str
+    """What the parameter means, with the equation it enters."""
+
+
+PARAMETERS: Tuple[ParamInfo, ...] = tuple(ParamInfo(*row) for row in _core.PARAMETERS)
+"""Every numeric .tir parameter tyrekit knows, in .tir section order."""
+
+
+class Params:
+    """The numeric parameters of one tyre, by .tir key (case-insensitive), SI units.
+
+    ``params["PCY1"]`` reads, ``params["PCY1"] = 1.3`` sets, unknown names raise KeyError;
+    iteration yields every name of :data:`PARAMETERS` in table order. Changes apply to the tyre.
+    """
+
+    def __init__(self, core: _core._Tyre) -> None:
+        self._core = core
+
+    def __getitem__(self, name: str) -> float:
+        return self._core.get(name)
+
+    def __setitem__(self, name: str, value: float) -> None:
+        self._core.set(name, float(value))
+
+    def __contains__(self, name: object) -> bool:
+        if not isinstance(name, str):
+            return False
+        try:
+            self._core.get(name)
+        except KeyError:
+            return False
+        return True
+
+    def __iter__(self) -> Iterator[str]:
+        return (row.name for row in PARAMETERS)
+
+    def __len__(self) -> int:
+        return len(PARAMETERS)
+
+    def keys(self) -> Tuple[str, ...]:
+        """Every parameter name, in table order."""
+        return tuple(row.name for row in PARAMETERS)
+
+    def items(self) -> Iterator[Tuple[str, float]]:
+        """``(name, value)`` pairs, in table order."""
+        return ((row.name, self._core.get(row.name)) for row in PARAMETERS)
+
+    def __repr__(self) -> str:
+        return f"<Params of {len(self)} values>"
+
+
+class Tyre:
+    """A tyre property file in memory. Create with :func:`read_tir`, :func:`parse_tir` or :meth:`Tyre.defaults`."""
+
+    def __init__(self, core: _core._Tyre) -> None:
+        self._core = core
+
+    @classmethod
+    def defaults(cls) -> Tyre:
+        """A tyre with every parameter at its table default (MF 6.1)."""
+        return cls(_core._Tyre.defaults())
+
+    @property
+    def params(self) -> Params:
+        """The numeric parameters by .tir key, readable and settable (SI units)."""
+        return Params(self._core)
+
+    @property
+    def defaulted(self) -> Tuple[str, ...]:
+        """Names of used parameters the file lacked, which took their table default."""
+        return tuple(self._core.defaulted)
+
+    @property
+    def warnings(self) -> Tuple[str, ...]:
+        """Non-fatal findings of the reader, each naming its line."""
+        return tuple(self._core.warnings)
+
+    @property
+    def format(self) -> str:
+        """Magic Formula version of the file: "mf61", "mf62", "mf52", "mf50" or "pac2002"."""
+        return self._core.format
+
+    def text(self, key: str) -> Optional[str]:
+        """The value of a text-valued key such as TYRESIDE or PROPERTY_FILE_FORMAT, unquoted; None if absent."""
+        return self._core.text(key)
+
+    def to_tir_string(self) -> str:
+        """The .tir property-file text of this tyre."""
+        return self._core.to_tir_string()
+
+    def write_tir(self, path: PathLike) -> None:
+        """Write this tyre as a .tir property file to ``path`` (OSError if it cannot be written)."""
+        self._core.write_tir(os.fspath(path))
+
+    def steady_state(
+        self,
+        fz: ArrayLike,
+        kappa: ArrayLike = 0.0,
+        alpha: ArrayLike = 0.0,
+        gamma: ArrayLike = 0.0,
+        phit: ArrayLike = 0.0,
+        vx: Optional[ArrayLike] = None,
+        p: Optional[ArrayLike] = None,
+        *,
+        variant: str = "mf-tyre",
+        slip_angle: Optional[str] = None,
+        camber: Optional[str] = None,
+        limits: bool = True,
+        turn_slip: bool = False,
+        omega: Optional[ArrayLike] = None,
+    ) -> SteadyState:
+        """Steady-state Magic Formula 6.1.2 forces and moments (Pacejka 2012, section 4.3.2, (4.E1)-(4.E78)).
+
+        Inputs are broadcast against each other with numpy rules; scalar inputs give 0-d outputs.
+        ISO-W (TYDEX W) contact-point axes, SI units.
+
+        Parameters
+        ----------
+        fz : normal load F_z [N] (negative is treated as 0, wheel lift-off).
+        kappa : longitudinal slip kappa = -V_sx/|V_x| [-] (4.E5).
+        alpha : slip angle alpha [rad].
+        gamma : inclination (camber) angle gamma [rad].
+        phit : turn slip phi_t [1/m] (4.75); used only with ``turn_slip=True``.
+        vx : forward speed of the wheel centre V_x [m/s]; default the file's LONGVL.
+        p : inflation pressure [Pa]; default the file's INFLPRES.
+        variant : "mf-tyre" (the forms of TNO's MF-Tyre 6.1.2 solver, which .tir files are fitted with)
+            or "book" (the printed equations of Pacejka 2012, 4.E1-4.E78).
+        slip_angle : how alpha enters as alpha*: "angle" (alpha* = alpha) or "tangent"
+            (alpha* = tan(alpha) sgn(V_x), 4.E3). Default "angle" for mf-tyre, "tangent" for book.
+        camber : how gamma enters as gamma*: "angle" (gamma* = gamma) or "sine" (gamma* = sin(gamma), 4.E4).
+            Default "angle" for mf-tyre, "sine" for book.
+        limits : clip the inputs to the file's ranges (FZMIN/FZMAX, KPUMIN/KPUMAX, ALPMIN/ALPMAX,
+            CAMMIN/CAMMAX, PRESMIN/PRESMAX) and use the low-speed model below VXLOW.
+        turn_slip : the turn-slip extension (4.75)-(4.106); NotImplementedError until it is implemented.
+        omega : wheel spin rate [rad/s]; default estimated from (1 + kappa) V_x / R_e.
+
+        Returns
+        -------
+        SteadyState with one array per output (``.fx``, ``.fy``, ``.mz``, ..., ``.kxk``).
+
+        Raises
+        ------
+        ValueError for an unknown option string (the message lists the valid ones) or inputs that do not broadcast;
+        NotImplementedError for ``turn_slip=True``.
+        """
+        params = self.params
+        vx = params["LONGVL"] if vx is None else vx
+        p = params["INFLPRES"] if p is None else p
+        given = [fz, kappa, alpha, gamma, phit, vx, p] + ([] if omega is None else [omega])
+        arrays = np.broadcast_arrays(*(np.asarray(a, dtype=np.float64) for a in given))
+        shape = arrays[0].shape
+        flat = [np.ascontiguousarray(a.ravel(), dtype=np.float64) for a in arrays]
+        table = self._evaluate(
+            *flat[:7],
+            omega=flat[7] if omega is not None else None,
+            variant=variant,
+            slip_angle=slip_angle,
+            camber=camber,
+            limits=limits,
+            turn_slip=turn_slip,
+        )
+        return SteadyState.from_table(table, shape)
+
+    def _evaluate(
+        self,
+        fz: npt.NDArray[np.float64],
+        kappa: npt.NDArray[np.float64],
+        alpha: npt.NDArray[np.float64],
+        gamma: npt.NDArray[np.float64],
+        phit: npt.NDArray[np.float64],
+        vx: npt.NDArray[np.float64],
+        p: npt.NDArray[np.float64],
+        *,
+        omega: Optional[npt.NDArray[np.float64]],
+        variant: str,
+        slip_angle: Optional[str],
+        camber: Optional[str],
+        limits: bool,
+        turn_slip: bool,
+    ) -> npt.NDArray[np.float64]:
+        """(N, 29) outputs of N points given as contiguous float64 1-D arrays (see :meth:`steady_state`)."""
+        return self._core.evaluate(
+            fz,
+            kappa,
+            alpha,
+            gamma,
+            phit,
+            vx,
+            p,
+            omega,
+            variant=variant,
+            slip_angle=slip_angle,
+            camber=camber,
+            limits=limits,
+            turn_slip=turn_slip,
+        )
+
+    def __repr__(self) -> str:
+        return f"<Tyre format={self.format!r} FNOMIN={self.params['FNOMIN']} N>"
+
+
+def read_tir(path: PathLike) -> Tyre:
+    """Read a .tir tyre property file.
+
+    Raises OSError (e.g. FileNotFoundError) if the file cannot be opened and :class:`tyrekit.TirError`
+    (a ValueError naming file, line and key) if it cannot be parsed.
+    """
+    return Tyre(_core._Tyre.from_path(os.fspath(path)))
+
+
+def parse_tir(text: str, source: str = "<string>") -> Tyre:
+    """Parse .tir property-file text; ``source`` names it in :class:`tyrekit.TirError` messages."""
+    return Tyre(_core._Tyre.from_text(text, source))
