@@ -120,8 +120,8 @@ def run_eval(args: argparse.Namespace) -> int:
         "turn_slip": args.turn_slip,
     }
     _core.check_options(**options)
-    tyre = read_tir(args.tir)
     names, table = read_points(args.input)
+    tyre = read_tir(args.tir)
     columns = _inputs_of(tyre, names, table, degrees=args.degrees)
     n = table.shape[0]
     outputs = np.empty((n, len(_core.OUTPUT_NAMES)))

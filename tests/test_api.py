@@ -1,0 +1,290 @@
+"""The Python API: Tyre, params, steady_state, SteadyState, mfeval shim, round trips."""
+
+from __future__ import annotations
+
+import dataclasses
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import tyrekit
+from conftest import MF61
+
+FORCES = ("fx", "fy", "mz")
+
+
+# --- parameters -----------------------------------------------------------------------------------------------
+
+
+def test_params_get_set_case_insensitive(default_tyre: tyrekit.Tyre) -> None:
+    params = default_tyre.params
+    params["PCY1"] = 1.7
+    assert params["pcy1"] == 1.7
+    assert default_tyre.params["PCY1"] == 1.7
+    assert "PCY1" in params and "pcy1" in params and "NOT_A_KEY" not in params
+
+
+def test_params_unknown_name_is_key_error_with_close_names(default_tyre: tyrekit.Tyre) -> None:
+    with pytest.raises(KeyError, match="PCY1"):
+        default_tyre.params["PCY11"]
+    with pytest.raises(KeyError):
+        default_tyre.params["NOT_A_KEY"] = 1.0
+
+
+def test_params_iterate_over_the_parameter_table(default_tyre: tyrekit.Tyre) -> None:
+    names = list(default_tyre.params)
+    assert names == [row.name for row in tyrekit.PARAMETERS]
+    assert len(default_tyre.params) == len(names) == len(set(names))
+    assert {"FNOMIN", "LONGVL", "INFLPRES", "PCY1", "QSY1"} <= set(names)
+    assert dict(default_tyre.params.items())["FNOMIN"] == next(r.default for r in tyrekit.PARAMETERS
+                                                               if r.name == "FNOMIN")
+
+
+def test_parameter_table_rows() -> None:
+    row = next(r for r in tyrekit.PARAMETERS if r.name == "FNOMIN")
+    assert (row.section, row.unit, row.used) == ("VERTICAL", "N", True)
+    assert row.meaning
+
+
+def test_read_tir_reads_the_file(mf61: tyrekit.Tyre) -> None:
+    assert mf61.format == "mf61"
+    assert mf61.params["FNOMIN"] == 6752.0
+    assert mf61.params["FITTYP"] == 61.0
+    assert isinstance(mf61.defaulted, tuple) and isinstance(mf61.warnings, tuple)
+
+
+def test_read_tir_missing_file_is_os_error(tmp_path: Path) -> None:
+    with pytest.raises(FileNotFoundError, match="nope.tir"):
+        tyrekit.read_tir(tmp_path / "nope.tir")
+
+
+def test_malformed_tir_is_tir_error_with_location() -> None:
+    with pytest.raises(tyrekit.TirError) as info:
+        tyrekit.parse_tir("[MODEL]\nFITTYP = 61\nLONGVL = sixteen\n", "bad.tir")
+    assert isinstance(info.value, ValueError)
+    assert info.value.file == "bad.tir"
+    assert info.value.line == 3
+    assert info.value.key == "LONGVL"
+
+
+def test_write_tir_round_trip(mf61: tyrekit.Tyre, tmp_path: Path) -> None:
+    mf61.params["PCY1"] = 1.2345678901234567
+    out = tmp_path / "copy.tir"
+    mf61.write_tir(out)
+    again = tyrekit.read_tir(out)
+    assert again.format == mf61.format
+    for name in mf61.params:
+        assert again.params[name] == mf61.params[name], name
+    from_text = tyrekit.parse_tir(mf61.to_tir_string(), "copy")
+    assert dict(from_text.params.items()) == dict(mf61.params.items())
+
+
+# --- steady_state: shapes, options ----------------------------------------------------------------------------
+
+
+def test_steady_state_result_fields_are_the_output_names() -> None:
+    assert tuple(f.name for f in dataclasses.fields(tyrekit.SteadyState)) == tyrekit.OUTPUT_NAMES
+    assert len(tyrekit.OUTPUT_NAMES) == len(tyrekit.OUTPUT_UNITS) == 29
+
+
+def test_scalar_inputs_give_0d_results(default_tyre: tyrekit.Tyre) -> None:
+    out = default_tyre.steady_state(4000.0)
+    assert out.shape == ()
+    assert all(np.shape(v) == () for v in out.as_dict().values())
+
+
+def test_inputs_broadcast(default_tyre: tyrekit.Tyre) -> None:
+    fz = np.array([2000.0, 4000.0, 6000.0])[:, None]
+    alpha = np.radians(np.linspace(-10, 10, 5))[None, :]
+    out = default_tyre.steady_state(fz, alpha=alpha, kappa=0.01, vx=20.0, omega=None)
+    assert out.shape == (3, 5)
+    assert out.names == tyrekit.OUTPUT_NAMES and out.units == tyrekit.OUTPUT_UNITS
+    assert list(out.as_dict()) == list(tyrekit.OUTPUT_NAMES)
+    assert all(v.shape == (3, 5) and v.dtype == np.float64 for v in out.as_dict().values())
+    assert default_tyre.steady_state([1000.0, 2000.0], omega=[50.0, 60.0]).shape == (2,)
+
+
+def test_broadcast_equals_pointwise(mf61: tyrekit.Tyre) -> None:
+    alpha = np.radians(np.linspace(-10, 10, 7))
+    grid = mf61.steady_state(5000.0, alpha=alpha, kappa=0.02)
+    for i, a in enumerate(alpha):
+        point = mf61.steady_state(5000.0, alpha=a, kappa=0.02)
+        assert point.fy == grid.fy[i] and point.mz == grid.mz[i]
+
+
+def test_defaults_are_longvl_and_inflpres(mf61: tyrekit.Tyre) -> None:
+    out = mf61.steady_state(5000.0, alpha=0.05)
+    assert out.vx == mf61.params["LONGVL"]
+    assert out.p == mf61.params["INFLPRES"]
+    explicit = mf61.steady_state(5000.0, alpha=0.05, vx=mf61.params["LONGVL"], p=mf61.params["INFLPRES"])
+    assert explicit.fy == out.fy
+
+
+def test_mismatched_shapes_are_value_error(default_tyre: tyrekit.Tyre) -> None:
+    with pytest.raises(ValueError):
+        default_tyre.steady_state(np.ones(3), alpha=np.ones(4))
+
+
+def test_unknown_keyword_is_type_error(default_tyre: tyrekit.Tyre) -> None:
+    with pytest.raises(TypeError):
+        default_tyre.steady_state(4000.0, slipangle=0.1)  # type: ignore[call-arg]
+
+
+@pytest.mark.parametrize(
+    ("option", "value", "valid"),
+    [("variant", "tno", "mf-tyre"), ("slip_angle", "tan", "tangent"), ("camber", "sin", "sine")],
+)
+def test_bad_option_is_value_error_listing_valid_ones(
+    default_tyre: tyrekit.Tyre, option: str, value: str, valid: str
+) -> None:
+    with pytest.raises(ValueError, match=valid):
+        default_tyre.steady_state(4000.0, **{option: value})
+
+
+def test_variant_defaults_for_slip_and_camber_forms(mf61: tyrekit.Tyre) -> None:
+    alpha, gamma = 0.2, 0.05
+    book = mf61.steady_state(5000.0, alpha=alpha, gamma=gamma, variant="book")
+    explicit = mf61.steady_state(5000.0, alpha=alpha, gamma=gamma, variant="book", slip_angle="tangent",
+                                 camber="sine")
+    assert book.fy == explicit.fy
+    tno = mf61.steady_state(5000.0, alpha=alpha, gamma=gamma)
+    tno_tan = mf61.steady_state(5000.0, alpha=alpha, gamma=gamma, slip_angle="tangent", camber="sine")
+    assert np.isfinite(tno.fy) and tno.fy != tno_tan.fy
+
+
+def test_turn_slip_is_not_implemented(default_tyre: tyrekit.Tyre) -> None:
+    with pytest.raises(NotImplementedError):
+        default_tyre.steady_state(4000.0, phit=0.01, turn_slip=True)
+
+
+def test_to_pandas(default_tyre: tyrekit.Tyre) -> None:
+    pytest.importorskip("pandas")
+    frame = default_tyre.steady_state(4000.0, alpha=np.zeros((2, 3))).to_pandas()
+    assert list(frame.columns) == list(tyrekit.OUTPUT_NAMES)
+    assert len(frame) == 6
+
+
+def test_to_pandas_without_pandas_says_so(default_tyre: tyrekit.Tyre, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setitem(sys.modules, "pandas", None)
+    with pytest.raises(ImportError, match="pip install pandas"):
+        default_tyre.steady_state(4000.0).to_pandas()
+
+
+# --- steady_state: odd inputs ---------------------------------------------------------------------------------
+
+
+def test_nan_input_gives_nan_at_that_point_only(mf61: tyrekit.Tyre) -> None:
+    alpha = np.array([0.02, np.nan, 0.05])
+    out = mf61.steady_state(np.array([5000.0, 5000.0, np.nan, 5000.0])[:, None], alpha=alpha)
+    bad = np.isnan(alpha)[None, :] | np.array([False, False, True, False])[:, None]
+    for name in FORCES:
+        values = getattr(out, name)
+        assert np.isnan(values[bad]).all(), name
+        assert np.isfinite(values[~bad]).all(), name
+
+
+@pytest.mark.parametrize("fz", [0.0, -500.0])
+def test_zero_and_negative_load_give_zero_forces(mf61: tyrekit.Tyre, fz: float) -> None:
+    out = mf61.steady_state(fz, kappa=0.1, alpha=0.1)
+    assert out.fz == 0.0
+    assert abs(out.fx) < 1e-6 and abs(out.fy) < 1e-6
+
+
+@pytest.mark.parametrize("limits", [True, False])
+def test_standstill_does_not_crash(mf61: tyrekit.Tyre, limits: bool) -> None:
+    out = mf61.steady_state(5000.0, kappa=0.05, alpha=0.05, vx=0.0, limits=limits)
+    if limits:
+        assert all(np.isfinite(getattr(out, name)) for name in FORCES)
+    else:
+        assert all(np.isfinite(getattr(out, name)) or np.isnan(getattr(out, name)) for name in FORCES)
+
+
+def test_huge_slip_is_clipped_with_limits(mf61: tyrekit.Tyre) -> None:
+    out = mf61.steady_state(5000.0, kappa=[-1e6, 1e6, 0.0], alpha=[0.0, 0.0, 1e3])
+    for name in FORCES:
+        assert np.isfinite(getattr(out, name)).all(), name
+
+
+@pytest.mark.parametrize("limits", [True, False])
+def test_infinite_inputs_do_not_crash(mf61: tyrekit.Tyre, limits: bool) -> None:
+    out = mf61.steady_state([5000.0, 5000.0, np.inf, 5000.0], kappa=[np.inf, 0.0, 0.0, 0.0],
+                            alpha=[0.0, -np.inf, 0.0, 0.05], limits=limits)
+    for name in FORCES:
+        values = getattr(out, name)
+        assert not np.isinf(values[:3]).any(), name
+        assert np.isfinite(values[3]), name
+
+
+# --- mfeval shim ----------------------------------------------------------------------------------------------
+
+
+def _mfeval_inputs(n: int = 4) -> np.ndarray:
+    return np.column_stack([
+        np.full(n, 5000.0), np.linspace(-0.1, 0.1, n), np.linspace(-0.1, 0.1, n), np.zeros(n), np.zeros(n),
+        np.full(n, 16.7),
+    ])
+
+
+@pytest.mark.parametrize("shape", [(4,), (4, 5), (4, 9), (2, 4, 6), ()])
+def test_mfeval_rejects_bad_input_shapes(default_tyre: tyrekit.Tyre, shape: tuple) -> None:
+    with pytest.raises(ValueError, match="N, 6..8"):
+        tyrekit.mfeval(default_tyre, np.ones(shape), 111)
+
+
+@pytest.mark.parametrize("mode", [11, 311, 131, 113, 1111, -111, "111", 111.0, True])
+def test_mfeval_rejects_bad_modes(default_tyre: tyrekit.Tyre, mode: object) -> None:
+    with pytest.raises(ValueError, match="use_mode"):
+        tyrekit.mfeval(default_tyre, _mfeval_inputs(), mode)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("mode", [112, 212])
+def test_mfeval_turn_slip_modes_are_not_implemented(default_tyre: tyrekit.Tyre, mode: int) -> None:
+    with pytest.raises(NotImplementedError):
+        tyrekit.mfeval(default_tyre, _mfeval_inputs(), mode)
+
+
+def test_mfeval_columns_and_ikya(default_tyre: tyrekit.Tyre) -> None:
+    inputs = _mfeval_inputs()
+    out = tyrekit.mfeval(default_tyre, inputs, 111)
+    assert out.shape == (4, 30) and len(tyrekit.MFEVAL_COLUMNS) == 30
+    assert tyrekit.MFEVAL_COLUMNS[28] == "iKya" and np.isnan(out[:, 28]).all()
+    ours = default_tyre.steady_state(*inputs.T)
+    table = np.column_stack([getattr(ours, name) for name in tyrekit.OUTPUT_NAMES])
+    np.testing.assert_array_equal(np.delete(out, 28, axis=1), table)
+
+
+def test_mfeval_accepts_a_path_and_empty_input() -> None:
+    assert tyrekit.mfeval(MF61, np.empty((0, 7)), 211).shape == (0, 30)
+    assert tyrekit.mfeval(str(MF61), _mfeval_inputs(2), 121).shape == (2, 30)
+
+
+def test_mfeval_zero_pressure_means_inflpres_per_point(mf61: tyrekit.Tyre) -> None:
+    inputs = _mfeval_inputs()
+    inflpres = mf61.params["INFLPRES"]
+    given = np.column_stack([inputs, np.full(4, inflpres)])
+    mixed = np.column_stack([inputs, [0.0, inflpres, 0.0, 1.1 * inflpres]])
+    a, b = tyrekit.mfeval(mf61, given, 111), tyrekit.mfeval(mf61, mixed, 111)
+    np.testing.assert_array_equal(a[[0, 1, 2]], b[[0, 1, 2]])
+    np.testing.assert_array_equal(a, tyrekit.mfeval(mf61, inputs, 111))
+    assert b[3, 11] == 1.1 * inflpres and b[0, 11] == inflpres
+
+
+def test_mfeval_zero_omega_means_estimate_per_point(mf61: tyrekit.Tyre) -> None:
+    inputs = np.column_stack([_mfeval_inputs(), np.full(4, mf61.params["INFLPRES"]), np.zeros(4)])
+    estimated = tyrekit.mfeval(mf61, inputs, 111)
+    np.testing.assert_array_equal(estimated, tyrekit.mfeval(mf61, inputs[:, :7], 111))
+    inputs[1, 7] = 55.0
+    mixed = tyrekit.mfeval(mf61, inputs, 111)
+    np.testing.assert_array_equal(mixed[[0, 2, 3]], estimated[[0, 2, 3]])
+    np.testing.assert_array_equal(mixed[1], tyrekit.mfeval(mf61, inputs[[1]], 111)[0])
+    assert np.isclose(mixed[1, 18], 55.0, rtol=0, atol=1e-12)
+
+
+def test_mfeval_tens_digit_two_is_tangent_and_sine_with_mf_tyre_forms(mf61: tyrekit.Tyre) -> None:
+    inputs = _mfeval_inputs()
+    inputs[:, 3] = 0.05
+    out = tyrekit.mfeval(mf61, inputs, 121)
+    ours = mf61.steady_state(*inputs.T, variant="mf-tyre", slip_angle="tangent", camber="sine")
+    np.testing.assert_array_equal(out[:, 1], ours.fy)
