@@ -16,7 +16,7 @@ if TYPE_CHECKING:
 Array = npt.NDArray[np.float64]
 
 
-@dataclass(frozen=True)
+@dataclass(eq=False)
 class SteadyState:
     """Steady-state forces, moments and extras, ISO-W (TYDEX W) contact-point axes, SI units.
 
@@ -86,9 +86,9 @@ class SteadyState:
 
     @classmethod
     def from_table(cls, table: Array, shape: Tuple[int, ...]) -> SteadyState:
-        """Build from an (N, 29) table in :data:`OUTPUT_NAMES` order, reshaping each column to ``shape``."""
-        columns = np.ascontiguousarray(np.asarray(table, dtype=np.float64).T)
-        return cls(**{name: columns[i].reshape(shape) for i, name in enumerate(_core.OUTPUT_NAMES)})
+        """Build from an (N, 29) table in :data:`OUTPUT_NAMES` order; each output is a view of a column, shaped."""
+        columns = np.asarray(table, dtype=np.float64).T.reshape((len(_core.OUTPUT_NAMES),) + tuple(shape))
+        return cls(*(columns[i, ...] for i in range(len(_core.OUTPUT_NAMES))))
 
     @property
     def names(self) -> Tuple[str, ...]:

@@ -301,7 +301,7 @@ impl PyTyre {
                 evaluate_batch(&model, &batch, &mut rows).map(|()| rows)
             })
             .map_err(|e| eval_error(&e))?;
-        let flat: Vec<f64> = rows.into_iter().flatten().collect();
+        let flat: Vec<f64> = rows.into_flattened();
         let table = Array2::from_shape_vec((n, N_OUTPUTS), flat)
             .map_err(|e| PyValueError::new_err(format!("output shape: {e}")))?;
         Ok(table.into_pyarray(py))

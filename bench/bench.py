@@ -1,0 +1,129 @@
+"""Throughput of tyrekit's steady-state evaluation, with a pure-numpy baseline measured in the same run.
+
+Run: python bench/bench.py [--points N] [--tir FILE]
+
+Prints evaluations per second for a batch of combined-slip points (one thread, so per core), the cost of one
+single-point ``steady_state`` call from Python, and, as a yardstick, the same batch through a straightforward
+numpy implementation of the pure-slip F_x0 and F_y0 formulas (4.E9)-(4.E30) alone: far less work than the full
+model (no combined slip, no moments, no rolling radius), so a lower bound on the work per point.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+from pathlib import Path
+from typing import Callable, Dict, Mapping
+
+import numpy as np
+import numpy.typing as npt
+
+import tyrekit
+
+Array = npt.NDArray[np.float64]
+EPS = 1e-6
+"""Sign-aware epsilon in the B denominators, as in MFeval."""
+DEFAULT_TIR = Path(__file__).resolve().parent.parent / "examples" / "MagicFormula61_Parameters.tir"
+
+
+def pure_slip_fx0_fy0(p: Mapping[str, float], fz: Array, kappa: Array, alpha: Array, gamma: Array,
+                      pressure: float) -> Dict[str, Array]:
+    """Baseline: pure-slip F_x0 (4.E9-4.E18) and F_y0 (4.E19-4.E30), MF-Tyre forms, no limits [N]."""
+    fz0 = p["FNOMIN"] * p["LFZO"]                                                        # (4.E1)
+    dfz = (fz - fz0) / fz0                                                               # (4.E2a)
+    dpi = (pressure - p["NOMPRES"]) / p["NOMPRES"]                                       # (4.E2b)
+
+    shx = (p["PHX1"] + p["PHX2"] * dfz) * p["LHX"]                                       # (4.E17)
+    kx = kappa + shx                                                                     # (4.E10)
+    cx = p["PCX1"] * p["LCX"]                                                            # (4.E11)
+    mux = ((p["PDX1"] + p["PDX2"] * dfz) * (1 + p["PPX3"] * dpi + p["PPX4"] * dpi ** 2)
+           * (1 - p["PDX3"] * gamma ** 2) * p["LMUX"])                                   # (4.E13)
+    dx = mux * fz                                                                        # (4.E12)
+    ex = ((p["PEX1"] + p["PEX2"] * dfz + p["PEX3"] * dfz ** 2)
+          * (1 - p["PEX4"] * np.sign(kx)) * p["LEX"])                                    # (4.E14)
+    kxk = (fz * (p["PKX1"] + p["PKX2"] * dfz) * np.exp(p["PKX3"] * dfz)
+           * (1 + p["PPX1"] * dpi + p["PPX2"] * dpi ** 2) * p["LKX"])                    # (4.E15)
+    bx = kxk / (cx * dx + EPS * np.where(dx >= 0, 1.0, -1.0))                            # (4.E16)
+    svx = fz * (p["PVX1"] + p["PVX2"] * dfz) * p["LVX"] * p["LMUX"]                      # (4.E18)
+    fx0 = dx * np.sin(cx * np.arctan(bx * kx - ex * (bx * kx - np.arctan(bx * kx)))) + svx  # (4.E9)
+
+    kya = (p["PKY1"] * fz0 * (1 + p["PPY1"] * dpi) * (1 - p["PKY3"] * np.abs(gamma))
+           * np.sin(p["PKY4"] * np.arctan(fz / ((p["PKY2"] + p["PKY5"] * gamma ** 2)
+                                                * (1 + p["PPY2"] * dpi) * fz0)))
+           * p["LKY"])                                                                   # (4.E25)
+    svyg = fz * (p["PVY3"] + p["PVY4"] * dfz) * gamma * p["LKYC"] * p["LMUY"]            # (4.E28)
+    kyg0 = fz * (p["PKY6"] + p["PKY7"] * dfz) * (1 + p["PPY5"] * dpi) * p["LKYC"]        # (4.E30)
+    shy = ((p["PHY1"] + p["PHY2"] * dfz) * p["LHY"]
+           + (kyg0 * gamma - svyg) / (kya + EPS * np.where(kya >= 0, 1.0, -1.0)))        # (4.E27)
+    ay = alpha + shy                                                                     # (4.E20)
+    cy = p["PCY1"] * p["LCY"]                                                            # (4.E21)
+    muy = ((p["PDY1"] + p["PDY2"] * dfz) * (1 + p["PPY3"] * dpi + p["PPY4"] * dpi ** 2)
+           * (1 - p["PDY3"] * gamma ** 2) * p["LMUY"])                                   # (4.E23)
+    dy = muy * fz                                                                        # (4.E22)
+    ey = ((p["PEY1"] + p["PEY2"] * dfz)
+          * (1 + p["PEY5"] * gamma ** 2 - (p["PEY3"] + p["PEY4"] * gamma) * np.sign(ay))
+          * p["LEY"])                                                                    # (4.E24)
+    by = kya / (cy * dy + EPS * np.where(dy >= 0, 1.0, -1.0))                            # (4.E26)
+    svy = fz * (p["PVY1"] + p["PVY2"] * dfz) * p["LVY"] * p["LMUY"] + svyg               # (4.E29)
+    fy0 = dy * np.sin(cy * np.arctan(by * ay - ey * (by * ay - np.arctan(by * ay)))) + svy  # (4.E19)
+    return {"fx0": fx0, "fy0": fy0}
+
+
+def best_seconds(run: Callable[[], object], repeat: int) -> float:
+    """Shortest wall time of ``repeat`` runs [s]."""
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        run()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def single_call_microseconds(tyre: tyrekit.Tyre, calls: int) -> float:
+    """Median cost of one scalar ``steady_state`` call from Python [us]."""
+    per_call = []
+    for _ in range(calls):
+        start = time.perf_counter_ns()
+        tyre.steady_state(5000.0, kappa=0.05, alpha=0.03, gamma=0.01)
+        per_call.append(time.perf_counter_ns() - start)
+    return statistics.median(per_call) / 1e3
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--points", type=int, default=1_000_000, help="batch size (default 10^6)")
+    parser.add_argument("--tir", type=Path, default=DEFAULT_TIR, help="property file (default the MF 6.1 example)")
+    parser.add_argument("--repeat", type=int, default=3, help="batch runs; the best is reported")
+    args = parser.parse_args()
+
+    tyre = tyrekit.read_tir(args.tir)
+    params = dict(tyre.params.items())
+    rng = np.random.default_rng(20240611)
+    n = args.points
+    fz = rng.uniform(0.3, 1.5, n) * params["FNOMIN"]
+    kappa = rng.uniform(-0.3, 0.3, n)
+    alpha = rng.uniform(-0.25, 0.25, n)
+    gamma = rng.uniform(-0.05, 0.05, n)
+    pressure = params["INFLPRES"]
+
+    tyre.steady_state(fz[:1000], kappa[:1000], alpha[:1000], gamma[:1000])
+    ours = best_seconds(lambda: tyre.steady_state(fz, kappa, alpha, gamma), args.repeat)
+    baseline = best_seconds(lambda: pure_slip_fx0_fy0(params, fz, kappa, alpha, gamma, pressure), args.repeat)
+    single = single_call_microseconds(tyre, 20_000)
+    finite = np.isfinite(tyre.steady_state(fz[:1000], kappa[:1000], alpha[:1000], gamma[:1000]).fx).mean()
+
+    print(f"property file: {args.tir.name}; {n} combined-slip points: kappa in [-0.3, 0.3], alpha in "
+          "[-0.25, 0.25] rad, Fz in [0.3, 1.5] FNOMIN, gamma in [-0.05, 0.05] rad; best of "
+          f"{args.repeat} runs, one thread")
+    print(f"  tyrekit steady_state, full MF 6.1.2 (29 outputs)      {n / ours:14,.0f} points/s per core"
+          f"  ({ours * 1e9 / n:7.1f} ns/point)")
+    print(f"  baseline: numpy pure-slip Fx0+Fy0, a lower bound on work {n / baseline:12,.0f} points/s per core"
+          f"  ({baseline * 1e9 / n:7.1f} ns/point)")
+    print(f"  one single-point steady_state call from Python: {single:.1f} us/call (median of 20000)")
+    if finite < 1.0:
+        print(f"  note: only {finite:.0%} of tyrekit's F_x values are finite: the engine is a placeholder")
+
+
+if __name__ == "__main__":
+    main()
