@@ -2,7 +2,7 @@
 //!
 //! Thin on purpose: arrays in, arrays out. Every core error is turned into a Python exception in one
 //! place ([`tir_error`], [`eval_error`]), option strings are turned into core [`Options`] in one place
-//! ([`options_from`]), and nothing here panics across the boundary.
+//! ([`parse_options`]), and nothing here panics across the boundary.
 
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2, PyReadonlyArray1};
@@ -14,7 +14,7 @@ use tyrekit_core::mf::{
     evaluate_batch, BatchInput, CamberInput, EvalError, Model, Options, SlipAngleInput, N_OUTPUTS,
     OUTPUT_NAMES, OUTPUT_UNITS,
 };
-use tyrekit_core::params::PARAMS;
+use tyrekit_core::params::{Params, PARAMS};
 use tyrekit_core::tir::{read_tir, parse_tir, write_tir, TirError as CoreTirError};
 use tyrekit_core::tyre::{FileFormat, Tyre};
 use tyrekit_core::units::UnitKind;
@@ -69,24 +69,21 @@ fn io_error(path: &Path, e: &std::io::Error) -> PyErr {
     }
 }
 
-/// ValueError naming the option, the bad value and the valid ones.
-fn bad_option(option: &str, value: &str, valid: &[&str]) -> PyErr {
-    PyValueError::new_err(format!("{option}={value:?} is not one of {}", quoted(valid)))
-}
-
-fn quoted(items: &[&str]) -> String {
-    items.iter().map(|s| format!("{s:?}")).collect::<Vec<_>>().join(", ")
+/// Message naming the option, the bad value and the valid ones.
+fn bad_option(option: &str, value: &str, valid: &[&str]) -> String {
+    let valid: Vec<String> = valid.iter().map(|s| format!("{s:?}")).collect();
+    format!("{option}={value:?} is not one of {}", valid.join(", "))
 }
 
 /// The one mapping from option strings to core [`Options`]. `slip_angle` and `camber` default to the
-/// variant's own forms (angle/angle for mf-tyre, tangent/sine for book).
-fn options_from(
+/// variant's own forms (angle/angle for mf-tyre, tangent/sine for book). Err is the ValueError message.
+fn parse_options(
     variant: &str,
     slip_angle: Option<&str>,
     camber: Option<&str>,
     limits: bool,
     turn_slip: bool,
-) -> PyResult<Options> {
+) -> Result<Options, String> {
     let mut opts = match variant {
         "mf-tyre" => Options::default(),
         "book" => Options::book(),
@@ -109,6 +106,13 @@ fn options_from(
     opts.limits = limits;
     opts.turn_slip = turn_slip;
     Ok(opts)
+}
+
+/// [`parse_options`] then [`Model::new`], errors as Python exceptions.
+fn model_of(params: &Params, options: (&str, Option<&str>, Option<&str>, bool, bool)) -> PyResult<Model> {
+    let (variant, slip_angle, camber, limits, turn_slip) = options;
+    let opts = parse_options(variant, slip_angle, camber, limits, turn_slip).map_err(PyValueError::new_err)?;
+    Model::new(params.clone(), opts).map_err(|e| eval_error(&e))
 }
 
 /// The data of a 1-D float64 array, or ValueError if it is not contiguous.
@@ -278,8 +282,7 @@ impl PyTyre {
         limits: bool,
         turn_slip: bool,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let opts = options_from(variant, slip_angle, camber, limits, turn_slip)?;
-        let model = Model::new(self.inner.params.clone(), opts).map_err(|e| eval_error(&e))?;
+        let model = model_of(&self.inner.params, (variant, slip_angle, camber, limits, turn_slip))?;
         let omega_slice = match &omega {
             Some(w) => Some(contiguous("omega", w)?),
             None => None,
@@ -322,8 +325,7 @@ fn check_options(
     limits: bool,
     turn_slip: bool,
 ) -> PyResult<()> {
-    let opts = options_from(variant, slip_angle, camber, limits, turn_slip)?;
-    Model::new(Default::default(), opts).map(|_| ()).map_err(|e| eval_error(&e))
+    model_of(&Params::default(), (variant, slip_angle, camber, limits, turn_slip)).map(|_| ())
 }
 
 #[pymodule]
@@ -343,4 +345,30 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         .collect::<PyResult<Vec<_>>>()?;
     m.add("PARAMETERS", PyTuple::new(py, rows)?)?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn option_strings_map_to_core_options() {
+        assert_eq!(parse_options("mf-tyre", None, None, true, false).ok(), Some(Options::default()));
+        let book = parse_options("book", None, None, true, false).ok();
+        assert_eq!(book, Some(Options { limits: true, ..Options::book() }));
+        let tan = parse_options("mf-tyre", Some("tangent"), Some("sine"), false, false).ok();
+        assert_eq!(tan.map(|o| (o.variant, o.slip_angle, o.camber, o.limits)),
+                   Some((tyrekit_core::mf::Variant::MfTyre, SlipAngleInput::Tangent, CamberInput::Sine, false)));
+        assert!(parse_options("tno", None, None, true, false).is_err());
+        assert!(parse_options("book", Some("tan"), None, true, false).is_err());
+        assert!(parse_options("book", None, Some("sin"), true, false).is_err());
+    }
+
+    #[test]
+    fn edit_distance_counts_single_edits() {
+        assert_eq!(edit_distance("PCY1", "PCY1"), 0);
+        assert_eq!(edit_distance("PCY11", "PCY1"), 1);
+        assert_eq!(edit_distance("PYC1", "PCY1"), 2);
+        assert_eq!(edit_distance("", "ABC"), 3);
+    }
 }
