@@ -17,7 +17,11 @@ import tyrekit
 
 DATA = Path(__file__).parent / "data"
 FILES = ("MagicFormula61_Parameters", "PacejkaBook_App3_205_60R15")
-MODES = (111, 121, 211)
+MODES = (111, 121, 211, 112, 212)
+TURN_SLIP_MODES = (112, 212)
+SEED_NOT_MFEVAL = ("Mz", "Mzr")
+"""Columns not compared in the turn-slip modes: tyrekit follows the seed's K_zgammar0 (4.99) where MFeval has a
+defect (NOTES.md 7 item 1; infinite M_z at F_z = F_zo for PacejkaBook_App3). The Rust tests check the seed's form."""
 INPUT_COLUMNS = ("Fz_in", "kappa_in", "alpha_in", "gamma_in", "phit_in", "Vx_in", "P_in")
 COMPARED = tuple(c for c in tyrekit.MFEVAL_COLUMNS if c != "iKya")
 REL_TOL = 1e-6
@@ -28,7 +32,8 @@ Array = npt.NDArray[np.float64]
 
 @dataclass(frozen=True)
 class Case:
-    """The reference rows of one (property file, useMode), turn-slip groups excluded."""
+    """The reference rows of one (property file, useMode): the turn-slip groups in the turn-slip modes, the others
+    elsewhere."""
 
     file: str
     mode: int
@@ -39,17 +44,23 @@ class Case:
     """(N, 30) MFeval outputs in MFeval's column order."""
 
     @property
+    def compared(self) -> Tuple[str, ...]:
+        """The columns compared with MFeval for this mode."""
+        skip = SEED_NOT_MFEVAL if self.mode in TURN_SLIP_MODES else ()
+        return tuple(c for c in COMPARED if c not in skip)
+
+    @property
     def tir(self) -> Path:
         return DATA / f"{self.file}.tir"
 
 
 def cases() -> Iterator[Case]:
-    """Every (file, mode) case of the reference CSVs, turn-slip groups left out."""
+    """Every (file, mode) case of the reference CSVs."""
     for file in FILES:
         with open(DATA / f"mfeval_ref_{file}.csv", newline="") as f:
             rows = list(csv.DictReader(f))
         for mode in MODES:
-            picked = [r for r in rows if int(r["useMode"]) == mode and not r["group"].startswith("turnslip_")]
+            picked = [r for r in rows if int(r["useMode"]) == mode]
             yield Case(
                 file=file,
                 mode=mode,
@@ -83,7 +94,7 @@ def worst_per_column(case: Case, ours: Array) -> Dict[str, Tuple[float, float, i
     """For each compared column: (worst absolute deviation, worst relative deviation, row of the worst absolute)."""
     absolute, relative, _ = deviation(ours, case.expected)
     table: Dict[str, Tuple[float, float, int]] = {}
-    for name in COMPARED:
+    for name in case.compared:
         j = tyrekit.MFEVAL_COLUMNS.index(name)
         row = int(np.argmax(absolute[:, j])) if len(absolute) else 0
         worst_abs = float(absolute[:, j].max()) if len(absolute) else 0.0
@@ -96,7 +107,7 @@ def failures(case: Case, ours: Array) -> List[str]:
     """One line per compared column with values out of tolerance, worst first: column, row, group, values."""
     absolute, _, ok = deviation(ours, case.expected)
     lines = []
-    for name in COMPARED:
+    for name in case.compared:
         j = tyrekit.MFEVAL_COLUMNS.index(name)
         bad = np.flatnonzero(~ok[:, j])
         if bad.size:

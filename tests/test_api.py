@@ -154,9 +154,15 @@ def test_variant_defaults_for_slip_and_camber_forms(mf61: tyrekit.Tyre) -> None:
     assert np.isfinite(tno.fy) and tno.fy != tno_tan.fy
 
 
-def test_turn_slip_is_not_implemented(default_tyre: tyrekit.Tyre) -> None:
-    with pytest.raises(NotImplementedError):
-        default_tyre.steady_state(4000.0, phit=0.01, turn_slip=True)
+def test_turn_slip_without_spin_changes_nothing(default_tyre: tyrekit.Tyre) -> None:
+    # Section 4.3.3: at phi = 0 (phi_t = 0, gamma = 0) every zeta is 1.
+    alpha = np.radians(np.linspace(-10, 10, 11))
+    off = default_tyre.steady_state(4000.0, kappa=0.05, alpha=alpha)
+    on = default_tyre.steady_state(4000.0, kappa=0.05, alpha=alpha, turn_slip=True)
+    for name in ("fx", "fy", "mz", "mx", "t", "mzr"):
+        np.testing.assert_allclose(getattr(on, name), getattr(off, name), rtol=1e-12, atol=1e-12)
+    turning = default_tyre.steady_state(4000.0, alpha=alpha, phit=0.05, turn_slip=True)
+    assert np.all(np.isfinite(turning.mz)) and not np.allclose(turning.fy, off.fy)
 
 
 def test_to_pandas(default_tyre: tyrekit.Tyre) -> None:
@@ -240,9 +246,12 @@ def test_mfeval_rejects_bad_modes(default_tyre: tyrekit.Tyre, mode: object) -> N
 
 
 @pytest.mark.parametrize("mode", [112, 212])
-def test_mfeval_turn_slip_modes_are_not_implemented(default_tyre: tyrekit.Tyre, mode: int) -> None:
-    with pytest.raises(NotImplementedError):
-        tyrekit.mfeval(default_tyre, _mfeval_inputs(), mode)
+def test_mfeval_turn_slip_modes_match_steady_state(default_tyre: tyrekit.Tyre, mode: int) -> None:
+    inputs = _mfeval_inputs()
+    out = tyrekit.mfeval(default_tyre, inputs, mode)
+    direct = default_tyre.steady_state(inputs[:, 0], inputs[:, 1], inputs[:, 2], inputs[:, 3], inputs[:, 4],
+                                       inputs[:, 5], limits=mode < 200, turn_slip=True)
+    np.testing.assert_array_equal(out[:, tyrekit.MFEVAL_COLUMNS.index("Fy")], direct.fy)
 
 
 def test_mfeval_columns_and_ikya(default_tyre: tyrekit.Tyre) -> None:

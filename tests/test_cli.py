@@ -105,10 +105,11 @@ def test_eval_bad_csv_is_one_line(tmp_path: Path, text: str, fragment: str) -> N
     assert_one_line_error(result, fragment)
 
 
-def test_eval_turn_slip_is_one_line(tmp_path: Path) -> None:
-    result = run("eval", str(MF61), "-i", str(EXAMPLES / "points.csv"), "-o", str(tmp_path / "o.csv"),
-                 "--turn-slip")
-    assert_one_line_error(result)
+def test_eval_turn_slip(tmp_path: Path) -> None:
+    out = tmp_path / "o.csv"
+    result = run("eval", str(MF61), "-i", str(EXAMPLES / "points.csv"), "-o", str(out), "--turn-slip")
+    assert result.returncode == 0, result.stderr
+    assert out.read_text().count("\n") > 1
 
 
 def test_malformed_tir_is_one_line(tmp_path: Path) -> None:

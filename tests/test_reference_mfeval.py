@@ -1,7 +1,9 @@
-"""tyrekit against MFeval 4.0.0's outputs (tests/data/REFERENCE_README.md), modes 111, 121 and 211.
+"""tyrekit against MFeval 4.0.0's outputs (tests/data/REFERENCE_README.md), every row of both files.
 
-Every row outside the turn-slip groups, one mfeval call per (file, mode): evaluation is per point, so
-batching changes nothing. Tolerance |ours - ref| <= 1e-6 |ref| + 1e-6 on all 29 compared columns (iKya excluded).
+Modes 111, 121 and 211 (the groups without turn slip) on all 29 compared columns (iKya excluded); the
+turn-slip modes 112 and 212 (the turnslip_* groups) on all but M_z and M_zr, where tyrekit follows the seed
+and MFeval has a defect (NOTES.md 7 item 1; see mfeval_reference.SEED_NOT_MFEVAL). One mfeval call per
+(file, mode): evaluation is per point, so batching changes nothing. Tolerance |ours - ref| <= 1e-6 |ref| + 1e-6.
 """
 
 from __future__ import annotations
@@ -25,6 +27,9 @@ def test_matches_mfeval(case: Case) -> None:
 
 def test_reference_has_every_mode_of_both_files() -> None:
     assert {(c.file, c.mode) for c in CASES} == {
-        (f, m) for f in ("MagicFormula61_Parameters", "PacejkaBook_App3_205_60R15") for m in (111, 121, 211)
+        (f, m) for f in ("MagicFormula61_Parameters", "PacejkaBook_App3_205_60R15") for m in (111, 121, 211, 112, 212)
     }
-    assert all(len(c.groups) > 0 and "turnslip" not in " ".join(c.groups) for c in CASES)
+    for c in CASES:
+        turn_slip = c.mode % 10 == 2
+        assert len(c.groups) > 0 and all(g.startswith("turnslip_") == turn_slip for g in c.groups)
+        assert len(c.compared) == (27 if turn_slip else 29)

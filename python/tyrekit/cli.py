@@ -32,7 +32,7 @@ EVAL_EPILOG = """\
 input CSV: a header line naming the columns, then one point per line. Columns (any order, any case):
   fz [N] (required), kappa [-], alpha [rad], gamma [rad], phit [1/m], vx [m/s], p [Pa], omega [rad/s].
   Missing columns default to kappa = alpha = gamma = phit = 0, vx = LONGVL, p = INFLPRES of the file,
-  omega estimated from (1 + kappa) vx / Re.
+  omega estimated from the rolling speed vx + kappa abs(vx) = Re omega.
 output CSV: the input columns, renamed NAME_in, then the 29 outputs (fx fy fz mx my mz kappa ... kya kxk),
   ISO-W axes, SI units, floats written in full precision.
 
@@ -79,7 +79,7 @@ def build_parser() -> argparse.ArgumentParser:
                     help="gamma* = gamma (angle) or sin(gamma) (sine); default: the variant's")
     ev.add_argument("--no-limits", action="store_true",
                     help="do not clip inputs to the file's ranges nor use the low-speed model")
-    ev.add_argument("--turn-slip", action="store_true", help="turn-slip extension (not implemented yet)")
+    ev.add_argument("--turn-slip", action="store_true", help="turn-slip and spin extension (4.75)-(4.106)")
     ev.add_argument("--degrees", action="store_true", help="alpha and gamma columns are in degrees")
     ev.set_defaults(run=run_eval)
 
@@ -101,7 +101,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return int(args.run(args))
-    except (UserError, TirError, OSError, ValueError, NotImplementedError) as e:
+    except (UserError, TirError, OSError, ValueError) as e:
         print(f"{PROG}: error: {_one_line(e)}", file=sys.stderr)
         return EXIT_USER_ERROR
 

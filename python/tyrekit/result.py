@@ -62,7 +62,7 @@ class SteadyState:
     muy: Array
     """Lateral friction coefficient mu_y [-] (4.E23)."""
     omega: Array
-    """Wheel spin rate [rad/s] (given, or estimated from (1 + kappa) V_x / R_e)."""
+    """Wheel spin rate [rad/s] (given, or estimated from the rolling speed V_x + kappa abs(V_x) = R_e omega)."""
     rl: Array
     """Loaded radius R_l [m]."""
     two_b: Array

@@ -161,8 +161,8 @@ class Tyre:
             Default "angle" for mf-tyre, "sine" for book.
         limits : clip the inputs to the file's ranges (FZMIN/FZMAX, KPUMIN/KPUMAX, ALPMIN/ALPMAX,
             CAMMIN/CAMMAX, PRESMIN/PRESMAX) and use the low-speed model below VXLOW.
-        turn_slip : the turn-slip extension (4.75)-(4.106); NotImplementedError until it is implemented.
-        omega : wheel spin rate [rad/s]; default estimated from (1 + kappa) V_x / R_e.
+        turn_slip : the turn-slip and spin extension (4.75)-(4.106): the zeta factors from phi_t and camber spin.
+        omega : wheel spin rate [rad/s]; default estimated from the rolling speed V_x + kappa |V_x| = R_e omega.
 
         Returns
         -------
@@ -170,8 +170,8 @@ class Tyre:
 
         Raises
         ------
-        ValueError for an unknown option string (the message lists the valid ones) or inputs that do not broadcast;
-        NotImplementedError for ``turn_slip=True``.
+        ValueError for an unknown option string (the message lists the valid ones), inputs that do not broadcast,
+        or parameters the equations cannot use (e.g. FNOMIN <= 0).
         """
         params = self.params
         vx = params["LONGVL"] if vx is None else vx

@@ -6,7 +6,7 @@
 
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2, PyReadonlyArray1};
-use pyo3::exceptions::{PyKeyError, PyNotImplementedError, PyOSError, PyValueError};
+use pyo3::exceptions::{PyKeyError, PyOSError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use std::path::{Path, PathBuf};
@@ -51,7 +51,6 @@ fn tir_error(py: Python<'_>, e: &CoreTirError) -> PyErr {
 /// The Python exception for a core evaluation error.
 fn eval_error(e: &EvalError) -> PyErr {
     match e {
-        EvalError::Unsupported(_) => PyNotImplementedError::new_err(e.to_string()),
         EvalError::InvalidParameter { .. } | EvalError::LengthMismatch { .. } => PyValueError::new_err(e.to_string()),
     }
 }
