@@ -21,6 +21,7 @@ OUTPUT_UNITS: Tuple[str, ...]
 VARIANTS: Tuple[str, ...]
 SLIP_ANGLE_INPUTS: Tuple[str, ...]
 CAMBER_INPUTS: Tuple[str, ...]
+FORMULATIONS: Tuple[str, ...]
 PARAMETERS: Tuple[Tuple[str, str, float, str, bool, str], ...]
 
 def check_options(
@@ -29,6 +30,7 @@ def check_options(
     camber: Optional[str] = ...,
     limits: bool = ...,
     turn_slip: bool = ...,
+    formulation: Optional[str] = ...,
 ) -> None: ...
 
 class _Tyre:
@@ -65,4 +67,5 @@ class _Tyre:
         camber: Optional[str] = ...,
         limits: bool = ...,
         turn_slip: bool = ...,
+        formulation: Optional[str] = ...,
     ) -> npt.NDArray[np.float64]: ...

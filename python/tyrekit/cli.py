@@ -80,6 +80,8 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--no-limits", action="store_true",
                     help="do not clip inputs to the file's ranges nor use the low-speed model")
     ev.add_argument("--turn-slip", action="store_true", help="turn-slip and spin extension (4.75)-(4.106)")
+    ev.add_argument("--formulation", choices=_core.FORMULATIONS, default=None,
+                    help="Magic Formula version of the equations; default the file's own (FITTYP)")
     ev.add_argument("--degrees", action="store_true", help="alpha and gamma columns are in degrees")
     ev.set_defaults(run=run_eval)
 
@@ -118,6 +120,7 @@ def run_eval(args: argparse.Namespace) -> int:
         "camber": args.camber,
         "limits": not args.no_limits,
         "turn_slip": args.turn_slip,
+        "formulation": args.formulation,
     }
     _core.check_options(**options)
     names, table = read_points(args.input)

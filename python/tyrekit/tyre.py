@@ -137,6 +137,7 @@ class Tyre:
         camber: Optional[str] = None,
         limits: bool = True,
         turn_slip: bool = False,
+        formulation: Optional[str] = None,
         omega: Optional[ArrayLike] = None,
     ) -> SteadyState:
         """Steady-state Magic Formula 6.1.2 forces and moments (Pacejka 2012, section 4.3.2, (4.E1)-(4.E78)).
@@ -162,6 +163,9 @@ class Tyre:
         limits : clip the inputs to the file's ranges (FZMIN/FZMAX, KPUMIN/KPUMAX, ALPMIN/ALPMAX,
             CAMMIN/CAMMAX, PRESMIN/PRESMAX) and use the low-speed model below VXLOW.
         turn_slip : the turn-slip and spin extension (4.75)-(4.106): the zeta factors from phi_t and camber spin.
+        formulation : Magic Formula version of the equations, "mf61", "mf62" (MF 6.2 vertical model) or "mf52"
+            (MF 5.2 forms of S_Hy, M_z, M_y, contact patch, relaxation lengths); default the file's own
+            (``format``: mf61 -> "mf61", mf62 -> "mf62", mf52, mf50 and pac2002 -> "mf52").
         omega : wheel spin rate [rad/s]; default estimated from the rolling speed V_x + kappa |V_x| = R_e omega.
 
         Returns
@@ -188,6 +192,7 @@ class Tyre:
             camber=camber,
             limits=limits,
             turn_slip=turn_slip,
+            formulation=formulation,
         )
         return SteadyState.from_table(table, shape)
 
@@ -207,6 +212,7 @@ class Tyre:
         camber: Optional[str],
         limits: bool,
         turn_slip: bool,
+        formulation: Optional[str] = None,
     ) -> npt.NDArray[np.float64]:
         """(N, 29) outputs of N points given as contiguous float64 1-D arrays (see :meth:`steady_state`)."""
         return self._core.evaluate(
@@ -223,6 +229,7 @@ class Tyre:
             camber=camber,
             limits=limits,
             turn_slip=turn_slip,
+            formulation=formulation,
         )
 
     def __repr__(self) -> str:

@@ -11,7 +11,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use std::path::{Path, PathBuf};
 use tyrekit_core::mf::{
-    evaluate_batch, BatchInput, CamberInput, EvalError, Model, Options, SlipAngleInput, N_OUTPUTS,
+    evaluate_batch, BatchInput, CamberInput, EvalError, Formulation, Model, Options, SlipAngleInput, N_OUTPUTS,
     OUTPUT_NAMES, OUTPUT_UNITS,
 };
 use tyrekit_core::params::{Params, PARAMS};
@@ -32,6 +32,8 @@ const VARIANTS: &[&str] = &["mf-tyre", "book"];
 const SLIP_ANGLE_INPUTS: &[&str] = &["angle", "tangent"];
 /// Accepted values of the `camber` option.
 const CAMBER_INPUTS: &[&str] = &["angle", "sine"];
+/// Accepted values of the `formulation` option (default: the property file's own).
+const FORMULATIONS: &[&str] = &["mf61", "mf62", "mf52"];
 
 /// The Python exception for a core reader error, with `file`, `line`, `key` set.
 fn tir_error(py: Python<'_>, e: &CoreTirError) -> PyErr {
@@ -74,15 +76,14 @@ fn bad_option(option: &str, value: &str, valid: &[&str]) -> String {
     format!("{option}={value:?} is not one of {}", valid.join(", "))
 }
 
+/// Option strings as Python passes them: variant, slip_angle, camber, limits, turn_slip, formulation.
+type OptionArgs<'a> = (&'a str, Option<&'a str>, Option<&'a str>, bool, bool, Option<&'a str>);
+
 /// The one mapping from option strings to core [`Options`]. `slip_angle` and `camber` default to the
-/// variant's own forms (angle/angle for mf-tyre, tangent/sine for book). Err is the ValueError message.
-fn parse_options(
-    variant: &str,
-    slip_angle: Option<&str>,
-    camber: Option<&str>,
-    limits: bool,
-    turn_slip: bool,
-) -> Result<Options, String> {
+/// variant's own forms (angle/angle for mf-tyre, tangent/sine for book), `formulation` to `file_formulation`
+/// (the property file's own). Err is the ValueError message.
+fn parse_options(args: OptionArgs, file_formulation: Formulation) -> Result<Options, String> {
+    let (variant, slip_angle, camber, limits, turn_slip, formulation) = args;
     let mut opts = match variant {
         "mf-tyre" => Options::default(),
         "book" => Options::book(),
@@ -102,16 +103,22 @@ fn parse_options(
             other => return Err(bad_option("camber", other, CAMBER_INPUTS)),
         };
     }
+    opts.formulation = match formulation {
+        None => file_formulation,
+        Some("mf61") => Formulation::Mf61,
+        Some("mf62") => Formulation::Mf62,
+        Some("mf52") => Formulation::Mf52,
+        Some(other) => return Err(bad_option("formulation", other, FORMULATIONS)),
+    };
     opts.limits = limits;
     opts.turn_slip = turn_slip;
     Ok(opts)
 }
 
-/// [`parse_options`] then [`Model::new`], errors as Python exceptions.
-fn model_of(params: &Params, options: (&str, Option<&str>, Option<&str>, bool, bool)) -> PyResult<Model> {
-    let (variant, slip_angle, camber, limits, turn_slip) = options;
-    let opts = parse_options(variant, slip_angle, camber, limits, turn_slip).map_err(PyValueError::new_err)?;
-    Model::new(params.clone(), opts).map_err(|e| eval_error(&e))
+/// [`parse_options`] then [`Model::new`] for `tyre`, errors as Python exceptions.
+fn model_of(tyre: &Tyre, args: OptionArgs) -> PyResult<Model> {
+    let opts = parse_options(args, Formulation::of(tyre.format)).map_err(PyValueError::new_err)?;
+    Model::new(tyre.params.clone(), opts).map_err(|e| eval_error(&e))
 }
 
 /// The data of a 1-D float64 array, or ValueError if it is not contiguous.
@@ -262,7 +269,7 @@ impl PyTyre {
     /// Evaluate the steady-state model at N points given as contiguous float64 1-D arrays of equal length
     /// (SI units, ISO-W axes); returns an (N, 29) float64 array in OUTPUT_NAMES order.
     #[pyo3(signature = (fz, kappa, alpha, gamma, phit, vx, p, omega = None, *, variant = "mf-tyre",
-                        slip_angle = None, camber = None, limits = true, turn_slip = false))]
+                        slip_angle = None, camber = None, limits = true, turn_slip = false, formulation = None))]
     #[allow(clippy::too_many_arguments)]
     fn evaluate<'py>(
         &self,
@@ -280,8 +287,9 @@ impl PyTyre {
         camber: Option<&str>,
         limits: bool,
         turn_slip: bool,
+        formulation: Option<&str>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let model = model_of(&self.inner.params, (variant, slip_angle, camber, limits, turn_slip))?;
+        let model = model_of(&self.inner, (variant, slip_angle, camber, limits, turn_slip, formulation))?;
         let omega_slice = match &omega {
             Some(w) => Some(contiguous("omega", w)?),
             None => None,
@@ -316,15 +324,17 @@ impl PyTyre {
 
 /// Check option strings as `evaluate` would, without evaluating (raises ValueError / NotImplementedError).
 #[pyfunction]
-#[pyo3(signature = (variant = "mf-tyre", slip_angle = None, camber = None, limits = true, turn_slip = false))]
+#[pyo3(signature = (variant = "mf-tyre", slip_angle = None, camber = None, limits = true, turn_slip = false,
+                    formulation = None))]
 fn check_options(
     variant: &str,
     slip_angle: Option<&str>,
     camber: Option<&str>,
     limits: bool,
     turn_slip: bool,
+    formulation: Option<&str>,
 ) -> PyResult<()> {
-    model_of(&Params::default(), (variant, slip_angle, camber, limits, turn_slip)).map(|_| ())
+    model_of(&Tyre::from_params(Params::default()), (variant, slip_angle, camber, limits, turn_slip, formulation)).map(|_| ())
 }
 
 #[pymodule]
@@ -338,6 +348,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("VARIANTS", PyTuple::new(py, VARIANTS)?)?;
     m.add("SLIP_ANGLE_INPUTS", PyTuple::new(py, SLIP_ANGLE_INPUTS)?)?;
     m.add("CAMBER_INPUTS", PyTuple::new(py, CAMBER_INPUTS)?)?;
+    m.add("FORMULATIONS", PyTuple::new(py, FORMULATIONS)?)?;
     let rows = PARAMS
         .iter()
         .map(|r| (r.name, r.section, r.default, unit_name(r.unit), r.used, r.meaning).into_pyobject(py))
@@ -352,15 +363,21 @@ mod tests {
 
     #[test]
     fn option_strings_map_to_core_options() {
-        assert_eq!(parse_options("mf-tyre", None, None, true, false).ok(), Some(Options::default()));
-        let book = parse_options("book", None, None, true, false).ok();
+        let f61 = Formulation::Mf61;
+        assert_eq!(parse_options(("mf-tyre", None, None, true, false, None), f61).ok(), Some(Options::default()));
+        let book = parse_options(("book", None, None, true, false, None), f61).ok();
         assert_eq!(book, Some(Options { limits: true, ..Options::book() }));
-        let tan = parse_options("mf-tyre", Some("tangent"), Some("sine"), false, false).ok();
+        let tan = parse_options(("mf-tyre", Some("tangent"), Some("sine"), false, false, None), f61).ok();
         assert_eq!(tan.map(|o| (o.variant, o.slip_angle, o.camber, o.limits)),
                    Some((tyrekit_core::mf::Variant::MfTyre, SlipAngleInput::Tangent, CamberInput::Sine, false)));
-        assert!(parse_options("tno", None, None, true, false).is_err());
-        assert!(parse_options("book", Some("tan"), None, true, false).is_err());
-        assert!(parse_options("book", None, Some("sin"), true, false).is_err());
+        let file = parse_options(("mf-tyre", None, None, true, true, None), Formulation::Mf52).ok();
+        assert_eq!(file.map(|o| (o.formulation, o.turn_slip)), Some((Formulation::Mf52, true)));
+        let chosen = parse_options(("mf-tyre", None, None, true, false, Some("mf62")), Formulation::Mf52).ok();
+        assert_eq!(chosen.map(|o| o.formulation), Some(Formulation::Mf62));
+        for bad in [("tno", None, None), ("book", Some("tan"), None), ("book", None, Some("sin"))] {
+            assert!(parse_options((bad.0, bad.1, bad.2, true, false, None), f61).is_err());
+        }
+        assert!(parse_options(("mf-tyre", None, None, true, false, Some("mf6")), f61).is_err());
     }
 
     #[test]

@@ -60,7 +60,7 @@ impl Model {
             return Err(EvalError::InvalidParameter { name, value, why: "must be a positive number" });
         }
         let qfz1 = vertical::stiffness_coefficient(&params);
-        Ok(Model { p: params, opts, forms: Forms::of(opts.variant), qfz1 })
+        Ok(Model { p: params, opts, forms: Forms::of(opts.variant, opts.formulation), qfz1 })
     }
 
     /// The parameters the model evaluates.
@@ -87,7 +87,11 @@ impl Model {
         let fx = longitudinal::g_x_alpha(self, &pt) * long.fx0; // (4.E50)
         let gyk = lateral::g_y_kappa(self, &pt, pt.gamma_s);
         let fy = gyk * lat.fy0 + lateral::s_vy_kappa(self, &pt, lat.muy, &z); // (4.E58)
-        let fy_prime = if self.forms.book_fy_prime {
+        let fy_prime = if self.forms.mz_52 {
+            // MF 5.2: F_y less its kappa-induced part, that part with mu_y at zero camber and no spin (NOTES.md 4.8)
+            let flat = if pt.gamma_s == 0.0 { lat } else { lateral::pure(self, &pt, 0.0, &z) };
+            fy - lateral::s_vy_kappa(self, &pt, flat.muy, &Zeta::NONE)
+        } else if self.forms.book_fy_prime {
             // (4.E74): G_y_kappa and F_y0 with gamma = phi_t = 0, where every zeta is 1
             let flat = if pt.gamma_s == 0.0 && !self.opts.turn_slip { lat } else { lateral::pure(self, &pt, 0.0, &Zeta::NONE) };
             lateral::g_y_kappa(self, &pt, 0.0) * flat.fy0
@@ -104,9 +108,14 @@ impl Model {
         let mx = overturning::mx(self, &pt, fy);
         let my = rolling::my(self, &pt, fx);
 
-        let (rho, rl, cz) = vertical::deflection(self, &pt, omega, fx, fy);
+        let (rho, rl, cz) = if self.forms.vertical_62 {
+            vertical::loaded_radius_62(self, &pt, omega, fx, fy)
+        } else {
+            vertical::deflection(self, &pt, omega, fx, fy)
+        };
         let (two_a, two_b) = vertical::contact_patch(self, &pt, cz0);
         let (cx, cy) = vertical::carcass_stiffness(self, &pt);
+        let (sigmax, sigmay) = vertical::relaxation_lengths(self, &pt, long.kxk, lat.kya, cx, cy);
         let muy = if self.opts.limits { lat.muy.abs() } else { lat.muy }; // NOTES.md 4.2
         Output {
             fx,
@@ -135,8 +144,8 @@ impl Model {
             cy,
             cz,
             kya: lat.kya,
-            sigmax: (long.kxk / cx).abs(),
-            sigmay: (lat.kya / cy).abs(),
+            sigmax,
+            sigmay,
             kxk: long.kxk,
         }
     }

@@ -37,6 +37,12 @@ pub(crate) fn cornering_stiffness(m: &Model, pt: &Point, gamma_s: f64, zeta3: f6
 /// Camber stiffness K_y_gamma0 (4.E30) [N/rad].
 pub(crate) fn camber_stiffness(m: &Model, pt: &Point) -> f64 {
     let p = &m.p;
+    if m.forms.shift_52 {
+        // MF 5.2 has no p_Ky6, p_Ky7: the camber stiffness follows from p_Hy3 and p_Vy3, p_Vy4 with a pressure-free
+        // K_y_alpha0 scaled by lambda_Kygamma, as MFeval evaluates it (NOTES.md 4.8, 7 item 17).
+        let kya0 = p.PKY1 * pt.fz0_adapted * (p.PKY4 * (pt.fz / (p.PKY2 * pt.fz0_adapted)).atan()).sin() * p.LKYC;
+        return (p.PHY3 * kya0 + pt.fz * (p.PVY3 + p.PVY4 * pt.dfz)) * p.LKYC;
+    }
     pt.fz * (p.PKY6 + p.PKY7 * pt.dfz) * (1.0 + p.PPY5 * pt.dpi) * p.LKYC // (4.E30)
 }
 
@@ -47,11 +53,15 @@ pub(crate) fn pure(m: &Model, pt: &Point, gamma_s: f64, z: &Zeta) -> PureLateral
     let g2 = gamma_s * gamma_s;
     let kya = cornering_stiffness(m, pt, gamma_s, z.z3);
     let svyg = fz * (p.PVY3 + p.PVY4 * dfz) * gamma_s * p.LKYC * pt.lmuy_prime * z.z2; // (4.E28)
-    let kyg0 = camber_stiffness(m, pt);
     let kya_prime = kya + EPS * sgn_plus(kya); // (4.E39)
     let zeta4 = 1.0 + z.s_hy_phi - (1.0 - z.z0) * svyg / kya_prime; // (4.84); 1 without turn slip (zeta_0 = 1)
-    let shy = ((p.PHY1 + p.PHY2 * dfz) * p.LHY + z.z0 * (kyg0 * gamma_s - svyg) / kya_prime + zeta4 - 1.0) * pt.ws;
-    // (4.E27) (zeta_0 multiplies the fraction only, NOTES.md 1.1), (4.81); low-speed factor (NOTES.md 5.2)
+    let camber_shift = if m.forms.shift_52 {
+        p.PHY3 * gamma_s * p.LKYC // MF 5.2 (NOTES.md 4.8)
+    } else {
+        z.z0 * (camber_stiffness(m, pt) * gamma_s - svyg) / kya_prime // (4.E27), zeta_0 on the fraction (NOTES.md 1.1)
+    };
+    let shy = ((p.PHY1 + p.PHY2 * dfz) * p.LHY + camber_shift + zeta4 - 1.0) * pt.ws; // (4.E27), (4.81); low speed
+    // factor of NOTES.md 5.2
     let svy = (fz * (p.PVY1 + p.PVY2 * dfz) * p.LVY * pt.lmuy_prime * z.z2 + svyg) * pt.ws; // (4.E29)
     let alpha_y = pt.alpha_s + shy; // (4.E20)
     let cy = p.PCY1 * p.LCY; // (4.E21)

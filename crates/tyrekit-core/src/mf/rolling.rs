@@ -21,12 +21,17 @@ pub(crate) fn my(m: &Model, pt: &Point, fx: f64) -> f64 {
     } else {
         pt.fz_raw * pt.fz_raw / p.FZMIN
     };
-    let mut my = -p.UNLOADED_RADIUS
-        * fz0
-        * p.LMY
-        * (p.QSY1 + p.QSY2 * fx / fz0 + p.QSY3 * v.abs() + p.QSY4 * v.powi(4) + (p.QSY5 + p.QSY6 * fz / fz0) * pt.gamma * pt.gamma)
-        * (fz / fz0).powf(p.QSY7)
-        * (pt.p / p.NOMPRES).powf(p.QSY8); // (4.E70)
+    let speed_terms = p.QSY1 + p.QSY2 * fx / fz0 + p.QSY3 * v.abs() + p.QSY4 * v.powi(4);
+    let mut my = if m.forms.my_52 {
+        -p.UNLOADED_RADIUS * fz * p.LMY * speed_terms // MF 5.2 (NOTES.md 4.8)
+    } else {
+        -p.UNLOADED_RADIUS
+            * fz0
+            * p.LMY
+            * (speed_terms + (p.QSY5 + p.QSY6 * fz / fz0) * pt.gamma * pt.gamma)
+            * (fz / fz0).powf(p.QSY7)
+            * (pt.p / p.NOMPRES).powf(p.QSY8) // (4.E70)
+    };
     if book {
         return my;
     }

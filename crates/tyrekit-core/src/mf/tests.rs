@@ -445,3 +445,82 @@ fn turn_slip_stays_finite_where_mfeval_divides_by_zero() {
         }
     }
 }
+
+fn mf62_like() -> Params {
+    // The MF 6.2 vertical parameters of the MFeval 4.0 MF 6.2 example file on the car-like set.
+    let mut p = reference_like();
+    for (name, value) in [
+        ("VERTICAL_STIFFNESS", 322913.0),
+        ("Q_FZ2", 29.19464),
+        ("Q_FCX", -0.13),
+        ("Q_FCY", 0.23),
+        ("Q_FCY2", -0.4751),
+        ("Q_CAM1", 85.19),
+        ("Q_CAM2", 257.4),
+        ("Q_CAM3", 0.5119),
+        ("Q_FYS1", -20496.4),
+        ("Q_FYS2", -60000.0),
+        ("Q_FYS3", 88211.7),
+        ("WIDTH", 0.255),
+        ("ASPECT_RATIO", 0.55),
+        ("CAMMAX", 0.105),
+    ] {
+        p.set(name, value);
+    }
+    p
+}
+
+#[test]
+fn mf62_vertical_model_without_camber_and_side_force_term_is_the_mf61_one() {
+    // With gamma = 0 and q_Fcy = 0 the MF 6.2 load law is (4.E68) of MF 6.1 in rho = R_Omega - R_l (NOTES.md 4.4).
+    let mut p = mf62_like();
+    p.Q_FCY = 0.0;
+    let f61 = Model::new(p.clone(), Options::default()).unwrap();
+    let f62 = Model::new(p, Options { formulation: Formulation::Mf62, ..Options::default() }).unwrap();
+    for (fz, kappa) in [(1500.0, 0.0), (4000.0, 0.1), (9000.0, -0.05)] {
+        let (a, b) = (f61.evaluate(&point(fz, kappa, 0.03, 0.0)), f62.evaluate(&point(fz, kappa, 0.03, 0.0)));
+        assert!((a.rho - b.rho).abs() < 1e-12 && (a.rl - b.rl).abs() < 1e-12, "{fz}: {} {} / {} {}", a.rho, b.rho, a.rl, b.rl);
+        assert!((a.cz - b.cz).abs() < 1e-8 * a.cz, "{fz}: C_z {} {}", a.cz, b.cz);
+        assert_eq!((a.fx, a.fy, a.mz), (b.fx, b.fy, b.mz)); // forces and moments as MF 6.1 (NOTES.md 4.7)
+    }
+}
+
+#[test]
+fn mf62_loaded_radius_is_the_physical_root_below_the_free_radius() {
+    let m = Model::new(mf62_like(), Options { formulation: Formulation::Mf62, ..Options::default() }).unwrap();
+    for gamma in [-0.1, -0.03, 0.0, 0.05, 0.1] {
+        for fz in [2000.0, 4500.0, 9000.0] {
+            let input = point(fz, 0.02, -0.05, gamma);
+            let o = m.evaluate(&input);
+            let pt = prepare(&m, &input);
+            let r_omega = vertical::free_radius(&m, o.omega);
+            let (load, rho) = vertical::load_62(&m, &pt, r_omega, o.rl, o.omega, o.fx, o.fy);
+            assert!((load - fz).abs() < 1e-9 * fz, "gamma {gamma} Fz {fz}: F_z(R_l) = {load}");
+            assert!(o.rl < r_omega && (rho - o.rho).abs() < 1e-15 && o.cz > 0.0, "gamma {gamma} Fz {fz}: {o:?}");
+            // No root between R_l and R_Omega: the load stays below the target there.
+            for k in 1..50 {
+                let rl = o.rl + (r_omega - o.rl) * k as f64 / 50.0;
+                assert!(vertical::load_62(&m, &pt, r_omega, rl, o.omega, o.fx, o.fy).0 < fz);
+            }
+        }
+    }
+}
+
+#[test]
+fn mf52_forms_replace_the_mf61_ones() {
+    // NOTES.md 4.8: S_Hy from p_Hy3, M_y without camber and pressure, contact width = WIDTH.
+    let mut p = reference_like();
+    p.PHY3 = 0.02;
+    p.Q_A1 = 0.6;
+    p.Q_A2 = 1.1;
+    let m = Model::new(p.clone(), Options { formulation: Formulation::Mf52, limits: false, ..Options::default() }).unwrap();
+    let o = m.evaluate(&point(4000.0, 0.0, 0.0, 0.05));
+    let pt = prepare(&m, &point(4000.0, 0.0, 0.0, 0.05));
+    let lat = lateral::pure(&m, &pt, pt.gamma_s, &Zeta::NONE);
+    assert!((lat.shy - (p.PHY1 + p.PHY3 * 0.05)).abs() < 1e-15, "S_Hy {}", lat.shy);
+    assert_eq!(o.two_b, p.WIDTH);
+    let load = 4000.0 / p.FNOMIN;
+    assert!((o.two_a - 2.0 * p.UNLOADED_RADIUS * (1.1 * load + 0.6 * load.sqrt())).abs() < 1e-15);
+    let my = -p.UNLOADED_RADIUS * 4000.0 * p.LMY * (p.QSY1 + p.QSY2 * o.fx / p.FNOMIN + p.QSY3 * 20.0 / p.LONGVL);
+    assert!((o.my - my).abs() < 1e-12 * my.abs(), "M_y {} vs {my}", o.my);
+}

@@ -3,7 +3,10 @@
 //! The `mf-tyre` variant is the equation set TNO's MF-Tyre 6.1.2 solver uses (as reproduced by MFeval 4.0,
 //! NOTES.md section 3); `book` is the seed's printed set with the errata of NOTES.md section 1 applied.
 //! Every difference of NOTES.md table 3.10 that the engine implements is a field of [`Forms`], built in
-//! [`Forms::of`]; the equations branch on those fields and nowhere else on the variant.
+//! [`Forms::of`]; so are the differences between the Magic Formula versions (MF 6.1, 6.2, 5.2: NOTES.md 4.4,
+//! 4.7, 4.8). The equations branch on those fields and nowhere else on the variant or the version.
+
+use crate::tyre::FileFormat;
 
 /// Which equation set to evaluate.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -35,6 +38,31 @@ pub enum CamberInput {
     Sine,
 }
 
+/// Which Magic Formula version's equations to evaluate (NOTES.md 4.4, 4.7, 4.8).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Formulation {
+    /// MF 6.1 (FITTYP 61).
+    #[default]
+    Mf61,
+    /// MF 6.2 (FITTYP 62): the MF 6.1 forces and moments with the MF 6.2 vertical model.
+    Mf62,
+    /// MF 5.2 (FITTYP 6) and the older MF-Tyre 5.0 / PAC2002 files: the MF 6.1 chain with the MF 5.2 forms of
+    /// S_Hy, M_z, M_y, contact patch and relaxation lengths, and the MF 6.2 vertical model, as MFeval evaluates
+    /// FITTYP 6 (NOTES.md 4.8).
+    Mf52,
+}
+
+impl Formulation {
+    /// The formulation a property file of `format` was fitted with.
+    pub fn of(format: FileFormat) -> Formulation {
+        match format {
+            FileFormat::Mf61 => Formulation::Mf61,
+            FileFormat::Mf62 => Formulation::Mf62,
+            FileFormat::Mf52 | FileFormat::Mf50 | FileFormat::Pac2002 => Formulation::Mf52,
+        }
+    }
+}
+
 /// Named evaluation settings.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Options {
@@ -48,6 +76,8 @@ pub struct Options {
     pub limits: bool,
     /// Turn-slip and spin extension of section 4.3.3 (the zeta factors); off means every zeta is 1.
     pub turn_slip: bool,
+    /// Magic Formula version (a property file's own: [`Formulation::of`] its format).
+    pub formulation: Formulation,
 }
 
 impl Default for Options {
@@ -59,6 +89,7 @@ impl Default for Options {
             camber: CamberInput::Angle,
             limits: true,
             turn_slip: false,
+            formulation: Formulation::Mf61,
         }
     }
 }
@@ -73,6 +104,7 @@ impl Options {
             camber: CamberInput::Sine,
             limits: false,
             turn_slip: false,
+            formulation: Formulation::Mf61,
         }
     }
 }
@@ -121,12 +153,27 @@ pub(crate) struct Forms {
     /// [21, 22] Peak spin torque: (4.93) of the spin phi with E_Drphi and mu_y in (4.95) (book), or of the turn slip
     /// phi_t without E and with |mu_y| (MF-Tyre, NOTES.md 3.7, 7 item 4).
     pub book_spin_moment: bool,
+    /// MF 6.2 vertical model: R_l the root of F_z(R_l) with camber deflection (NOTES.md 4.4); MF 6.1 inverts
+    /// (4.E68) for the deflection (NOTES.md 4.3). MFeval sends MF 5.2 files through the MF 6.2 model (4.8).
+    pub vertical_62: bool,
+    /// MF 5.2: S_Hy = (p_Hy1 + p_Hy2 df_z) lambda_Hy + p_Hy3 gamma* lambda_Kyg instead of (4.E27), and the
+    /// K_yg0 of turn slip from p_Hy3 (NOTES.md 4.8).
+    pub shift_52: bool,
+    /// MF 5.2: M_z = -t (F_y - S'_Vykappa) + M_zr + s F_x instead of F'_y of (4.E74) (NOTES.md 4.8).
+    pub mz_52: bool,
+    /// MF 5.2: M_y = -R_o F_z lambda_My (q_sy1 + q_sy2 F_x/F_zo + q_sy3 |V_x/V_o| + q_sy4 (V_x/V_o)^4)
+    /// (NOTES.md 4.8).
+    pub my_52: bool,
+    /// MF 5.2: contact length from Q_A1, Q_A2 and width WIDTH (NOTES.md 4.5); relaxation lengths from
+    /// PTX1..3, PTY1..2 (NOTES.md 4.6).
+    pub geometry_52: bool,
 }
 
 impl Forms {
-    /// The forms of `variant`.
-    pub fn of(variant: Variant) -> Forms {
+    /// The forms of `variant` for the equations of `formulation`.
+    pub fn of(variant: Variant, formulation: Formulation) -> Forms {
         let book = variant == Variant::Book;
+        let mf52 = formulation == Formulation::Mf52;
         Forms {
             a_mu: if book { 10.0 } else { 1.0 },
             use_lmuv: book,
@@ -145,6 +192,11 @@ impl Forms {
             fz_camber_term: book,
             book_spin_speed: book,
             book_spin_moment: book,
+            vertical_62: formulation != Formulation::Mf61,
+            shift_52: mf52,
+            mz_52: mf52,
+            my_52: mf52,
+            geometry_52: mf52,
         }
     }
 }

@@ -84,16 +84,143 @@ pub(crate) fn deflection(m: &Model, pt: &Point, omega: f64, fx: f64, fy: f64) ->
     (rho, rl, target / rho)
 }
 
-/// Contact patch length and width (2a, 2b) [m] for MF 6.x (NOTES.md 4.5).
+/// Deflection, loaded radius and secant vertical stiffness (rho_z, R_l, C_z) [m, m, N/m] of the MF 6.2 vertical
+/// model (NOTES.md 4.4): R_l is the physical root of F_z(R_l) = F_z, the largest R_l below the free radius, found
+/// by stepping down from R_Omega to a sign change and refining within that bracket. MFeval's Nelder-Mead search
+/// stops at 5e-7 m and can land on the spurious branch above R_Omega (NOTES.md 7 item 9).
+pub(crate) fn loaded_radius_62(m: &Model, pt: &Point, omega: f64, fx: f64, fy: f64) -> (f64, f64, f64) {
+    let r_omega = free_radius(m, omega);
+    let target = pt.fz;
+    if target == 0.0 {
+        return (RHO_AT_ZERO_LOAD, r_omega, 0.0); // NOTES.md 5.4
+    }
+    let excess = |rl: f64| {
+        let (fz, rho) = load_62(m, pt, r_omega, rl, omega, fx, fy);
+        (fz - target, rho)
+    };
+    let step = 0.25 * target / m.p.VERTICAL_STIFFNESS;
+    let (mut hi, mut g_hi) = (r_omega, excess(r_omega).0);
+    if !(g_hi < 0.0) || !(step > 0.0) {
+        // Camber alone already deflects the tyre beyond the target at R_Omega (or the model is degenerate).
+        let rho = excess(r_omega).1;
+        return (rho, r_omega, target / rho);
+    }
+    let (mut lo, mut g_lo) = (hi, g_hi);
+    for _ in 0..RL_SCAN_STEPS {
+        lo = (hi - step).max(0.0);
+        g_lo = excess(lo).0;
+        if g_lo >= 0.0 || lo == 0.0 {
+            break;
+        }
+        hi = lo;
+        g_hi = g_lo;
+    }
+    if !(g_lo >= 0.0) {
+        return (f64::NAN, f64::NAN, f64::NAN); // no load as high as the target above the rim: not a tyre state
+    }
+    // Illinois regula falsi on [lo, hi], g(lo) >= 0 > g(hi), until the bracket is a few ulps wide.
+    let mut side = 0;
+    for _ in 0..RL_REFINE_STEPS {
+        if hi - lo <= 4.0 * f64::EPSILON * hi {
+            break;
+        }
+        let rl = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+        let rl = if rl > lo && rl < hi { rl } else { 0.5 * (lo + hi) };
+        let g = excess(rl).0;
+        if g >= 0.0 {
+            lo = rl;
+            g_lo = g;
+            if side == 1 {
+                g_hi *= 0.5;
+            }
+            side = 1;
+        } else {
+            hi = rl;
+            g_hi = g;
+            if side == -1 {
+                g_lo *= 0.5;
+            }
+            side = -1;
+        }
+    }
+    let (g_lo_true, rho_lo) = excess(lo);
+    let (g_hi_true, rho_hi) = excess(hi);
+    let (rl, rho) = if g_lo_true.abs() <= g_hi_true.abs() { (lo, rho_lo) } else { (hi, rho_hi) };
+    (rho, rl, target / rho)
+}
+
+/// Steps of the downward scan for the MF 6.2 loaded radius (each a quarter of the linear deflection).
+const RL_SCAN_STEPS: usize = 400;
+/// Refinement steps of the MF 6.2 loaded radius (converges to rounding in far fewer).
+const RL_REFINE_STEPS: usize = 100;
+
+/// The MF 6.2 load F_z(R_l) and deflection rho_z at loaded radius `rl` (TNO MF-Tyre/MF-Swift 6.2 equation manual
+/// via NOTES.md 4.4).
+pub(crate) fn load_62(m: &Model, pt: &Point, r_omega: f64, rl: f64, omega: f64, fx: f64, fy: f64) -> (f64, f64) {
+    let p = &m.p;
+    let r0 = p.UNLOADED_RADIUS;
+    let fz0 = p.FNOMIN;
+    let g = pt.gamma;
+    let ratio = rl / r_omega;
+    let s_fy_gamma = (p.Q_FYS1 + p.Q_FYS2 * ratio + p.Q_FYS3 * ratio * ratio) * g;
+    let rho_free = (r_omega - rl).max(0.0);
+    let tread_width = (1.075 - 0.5 * p.ASPECT_RATIO) * p.WIDTH;
+    let reach = p.Q_CAM1 * r_omega + p.Q_CAM2 * r_omega * r_omega;
+    let camber_lift = if g == 0.0 || reach == 0.0 {
+        0.0 // the 0/0 of the manual's form at zero camber
+    } else {
+        ((p.Q_CAM1 * rl + p.Q_CAM2 * rl * rl) / reach).powi(2) * (tread_width / 8.0) * g.tan().abs()
+    };
+    let rho = (rho_free + camber_lift - p.Q_CAM3 * rho_free * g.abs()).max(0.0);
+    if rho == 0.0 {
+        return (0.0, 0.0);
+    }
+    let x = rho / r0;
+    let lateral = x.powf(p.Q_FCY2) * p.Q_FCY * (fy - s_fy_gamma) / fz0;
+    let correction = (1.0 + p.Q_V2 * (r0 / p.LONGVL) * omega.abs() - (p.Q_FCX * fx / fz0).powi(2) - lateral * lateral)
+        * (1.0 + p.PFZ1 * pt.dpi);
+    (correction * (m.qfz1 * x + p.Q_FZ2 * x * x) * fz0, rho)
+}
+
+/// Contact patch length and width (2a, 2b) [m] (NOTES.md 4.5).
 pub(crate) fn contact_patch(m: &Model, pt: &Point, cz: f64) -> (f64, f64) {
     let p = &m.p;
     let r0 = p.UNLOADED_RADIUS;
     let bottom = r0 - p.RIM_RADIUS - p.BOTTOM_OFFST;
     let fz = if r0 - pt.fz_raw / cz < p.RIM_RADIUS + p.BOTTOM_OFFST { bottom * cz } else { pt.fz_raw };
+    if m.forms.geometry_52 {
+        let (q_a1, q_a2) = if p.Q_A1 == 0.0 && p.Q_A2 == 0.0 {
+            // MF 5.2 files without Q_A1, Q_A2: the empirical fit of NOTES.md 4.5
+            let y = (r0 * p.VERTICAL_STIFFNESS / p.FNOMIN).log10();
+            let q_a1 = -0.0388 * y.powi(3) + 0.2509 * y * y - 0.6283 * y + 0.6279;
+            (q_a1, 1.693 * q_a1 * q_a1)
+        } else {
+            (p.Q_A1, p.Q_A2)
+        };
+        let load = fz / p.FNOMIN;
+        return (2.0 * r0 * (q_a2 * load + q_a1 * load.sqrt()), p.WIDTH);
+    }
     let q = fz / (cz * r0);
     let a = r0 * (p.Q_RA2 * q + p.Q_RA1 * q.sqrt());
     let b = p.WIDTH * (p.Q_RB2 * q + p.Q_RB1 * q.cbrt());
     (2.0 * a, 2.0 * b)
+}
+
+/// Longitudinal and lateral relaxation lengths (sigma_x, sigma_y) [m] (NOTES.md 4.6): from the slip and carcass
+/// stiffnesses for MF 6.x (Besselink et al. 2010 eq. 19), from PTX1..3, PTY1..2 for MF 5.2.
+pub(crate) fn relaxation_lengths(m: &Model, pt: &Point, kxk: f64, kya: f64, cx: f64, cy: f64) -> (f64, f64) {
+    let p = &m.p;
+    if m.forms.geometry_52 {
+        let r0 = p.UNLOADED_RADIUS;
+        let load = pt.fz / p.FNOMIN;
+        let sigma_x = (p.PTX1 + p.PTX2 * pt.dfz) * (-p.PTX3 * pt.dfz).exp() * p.LSGKP * r0 * load;
+        let sigma_y = p.PTY1 * (2.0 * (pt.fz / (p.PTY2 * pt.fz0_adapted)).atan()).sin() * (1.0 - p.PKY3 * pt.gamma.abs())
+            * r0
+            * p.LFZO
+            * p.LSGAL;
+        return (sigma_x, sigma_y);
+    }
+    ((kxk / cx).abs(), (kya / cy).abs())
 }
 
 /// Longitudinal and lateral carcass stiffness (C_x, C_y) [N/m] (Besselink et al. 2010 eqs. 17-18, NOTES.md 4.6).
