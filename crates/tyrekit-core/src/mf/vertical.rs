@@ -100,7 +100,8 @@ pub(crate) fn loaded_radius_62(m: &Model, pt: &Point, omega: f64, fx: f64, fy: f
     };
     let step = 0.25 * target / m.p.VERTICAL_STIFFNESS;
     let (mut hi, mut g_hi) = (r_omega, excess(r_omega).0);
-    if !(g_hi < 0.0) || !(step > 0.0) {
+    let below_target = g_hi < 0.0;
+    if !below_target || step.is_nan() || step <= 0.0 {
         // Camber alone already deflects the tyre beyond the target at R_Omega (or the model is degenerate).
         let rho = excess(r_omega).1;
         return (rho, r_omega, target / rho);
@@ -115,7 +116,8 @@ pub(crate) fn loaded_radius_62(m: &Model, pt: &Point, omega: f64, fx: f64, fy: f
         hi = lo;
         g_hi = g_lo;
     }
-    if !(g_lo >= 0.0) {
+    let reached = g_lo >= 0.0;
+    if !reached {
         return (f64::NAN, f64::NAN, f64::NAN); // no load as high as the target above the rim: not a tyre state
     }
     // Illinois regula falsi on [lo, hi], g(lo) >= 0 > g(hi), until the bracket is a few ulps wide.
