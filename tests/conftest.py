@@ -11,6 +11,8 @@ import tyrekit
 DATA = Path(__file__).parent / "data"
 MF61 = DATA / "MagicFormula61_Parameters.tir"
 BOOK_APP3 = DATA / "PacejkaBook_App3_205_60R15.tir"
+TIR_DATA = Path(__file__).parents[1] / "crates" / "tyrekit-core" / "tests" / "data" / "tir"
+"""Every public property file of the project, with their licences (crates/tyrekit-core/tests/data/tir/README.md)."""
 
 
 @pytest.fixture

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import tyrekit
-from conftest import MF61
+from conftest import MF61, TIR_DATA
 
 FORCES = ("fx", "fy", "mz")
 
@@ -297,3 +297,52 @@ def test_mfeval_tens_digit_two_is_tangent_and_sine_with_mf_tyre_forms(mf61: tyre
     out = tyrekit.mfeval(mf61, inputs, 121)
     ours = mf61.steady_state(*inputs.T, variant="mf-tyre", slip_angle="tangent", camber="sine")
     np.testing.assert_array_equal(out[:, 1], ours.fy)
+
+
+def test_formulation_follows_the_file_and_can_be_overridden() -> None:
+    # The MF 6.2 example differs from the MF 6.1 one by its vertical-model parameters only (NOTES.md 4.7).
+    mf62 = tyrekit.read_tir(TIR_DATA / "MagicFormula62_Parameters.tir")
+    assert mf62.format == "mf62"
+    own = mf62.steady_state(6752.0, alpha=0.05, gamma=0.03)
+    as61 = mf62.steady_state(6752.0, alpha=0.05, gamma=0.03, formulation="mf61")
+    assert own.fy == as61.fy and own.mz == as61.mz
+    assert own.rl != as61.rl and own.rl < own.re + 0.05
+    with pytest.raises(ValueError, match="formulation"):
+        mf62.steady_state(6752.0, formulation="mf6")
+
+
+def test_mf52_file_evaluates_with_its_forms() -> None:
+    mf52 = tyrekit.read_tir(TIR_DATA / "MagicFormula52_Parameters.tir")
+    assert mf52.format == "mf52" and set(mf52.defaulted) == {"Q_A1", "Q_A2"}
+    out = mf52.steady_state(mf52.params["FNOMIN"], kappa=0.05, alpha=np.radians([-4.0, 4.0]), turn_slip=True,
+                            phit=0.01)
+    assert np.all(np.isfinite(out.fy)) and out.fy[0] > 0 > out.fy[1]
+    assert np.all(out.two_b == mf52.params["WIDTH"])  # MF 5.2 contact width (NOTES.md 4.5)
+
+
+def test_straight_running_equivalents_and_effective_inputs(mf61: tyrekit.Tyre) -> None:
+    s = mf61.straight_running()
+    assert s.delta_alpha0 == pytest.approx(s.alpha_ply + s.c_f_gamma / s.c_f_alpha * s.gamma_con, rel=1e-12)
+    fnomin = mf61.params["FNOMIN"]
+    origin = mf61.steady_state(fnomin, alpha=-s.alpha_ply, gamma=-s.gamma_con, p=mf61.params["NOMPRES"],
+                               ply_conicity="effective", limits=False)
+    assert abs(float(origin.fy)) < 1e-4 * fnomin
+    mirrored = mf61.steady_state(fnomin, alpha=-s.alpha_ply, gamma=s.gamma_con, p=mf61.params["NOMPRES"],
+                                 ply_conicity="effective-mirrored", limits=False)
+    assert abs(float(mirrored.fy)) < 1e-4 * fnomin  # on the other side zero effective camber is at +gamma_con
+    with pytest.raises(ValueError, match="ply_conicity"):
+        mf61.steady_state(fnomin, ply_conicity="yes")
+
+
+def test_tyre_pull_and_mounting_side(mf61: tyrekit.Tyre) -> None:
+    assert mf61.text("TYRESIDE") == "RIGHT"
+    assert tyrekit.mirrored_on(mf61, "left") and not tyrekit.mirrored_on(mf61, "Right")
+    with pytest.raises(ValueError):
+        tyrekit.mirrored_on(mf61, "front")
+    load = mf61.params["FNOMIN"]
+    left, right = (mf61, load, True), (mf61, load, False)
+    pull = tyrekit.tyre_pull((left, right), (left, right))
+    assert abs(pull.steering_torque) < 1e-9 and pull.steer_angle == 0.0
+    assert pull.slip_angle == pytest.approx(-mf61.straight_running(load).alpha_ply, rel=1e-12)
+    same = tyrekit.tyre_pull((right, right), (left, right))
+    assert same.steering_torque == pytest.approx(-2.0 * mf61.straight_running(load).mzr0, rel=1e-9)

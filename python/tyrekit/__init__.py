@@ -16,7 +16,18 @@ from tyrekit._core import OUTPUT_NAMES, OUTPUT_UNITS, TirError
 from tyrekit.figures import KeyFigures, key_figures
 from tyrekit.compat import MFEVAL_COLUMNS, mfeval
 from tyrekit.result import SteadyState
-from tyrekit.tyre import PARAMETERS, ParamInfo, Params, Tyre, parse_tir, read_tir
+from tyrekit.tyre import (
+    PARAMETERS,
+    ParamInfo,
+    Params,
+    Pull,
+    StraightRunning,
+    Tyre,
+    mirrored_on,
+    parse_tir,
+    read_tir,
+    tyre_pull,
+)
 
 try:
     __version__ = version("tyrekit")
@@ -31,11 +42,15 @@ __all__ = [
     "PARAMETERS",
     "ParamInfo",
     "Params",
+    "Pull",
+    "StraightRunning",
     "SteadyState",
     "TirError",
     "Tyre",
     "key_figures",
     "mfeval",
+    "mirrored_on",
     "parse_tir",
     "read_tir",
+    "tyre_pull",
 ]

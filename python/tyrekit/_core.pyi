@@ -22,6 +22,7 @@ VARIANTS: Tuple[str, ...]
 SLIP_ANGLE_INPUTS: Tuple[str, ...]
 CAMBER_INPUTS: Tuple[str, ...]
 FORMULATIONS: Tuple[str, ...]
+PLY_CONICITY: Tuple[str, ...]
 PARAMETERS: Tuple[Tuple[str, str, float, str, bool, str], ...]
 
 def check_options(
@@ -31,7 +32,15 @@ def check_options(
     limits: bool = ...,
     turn_slip: bool = ...,
     formulation: Optional[str] = ...,
+    ply_conicity: Optional[str] = ...,
 ) -> None: ...
+
+def tyre_pull(
+    front_left: Tuple[_Tyre, bool, float],
+    front_right: Tuple[_Tyre, bool, float],
+    rear_left: Tuple[_Tyre, bool, float],
+    rear_right: Tuple[_Tyre, bool, float],
+) -> Tuple[float, float, float]: ...
 
 class _Tyre:
     @staticmethod
@@ -68,4 +77,6 @@ class _Tyre:
         limits: bool = ...,
         turn_slip: bool = ...,
         formulation: Optional[str] = ...,
+        ply_conicity: Optional[str] = ...,
     ) -> npt.NDArray[np.float64]: ...
+    def straight_running(self, fz: float, p: float, vx: float) -> dict[str, float]: ...

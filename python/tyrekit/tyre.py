@@ -36,6 +36,29 @@ PARAMETERS: Tuple[ParamInfo, ...] = tuple(ParamInfo(*row) for row in _core.PARAM
 """Every numeric .tir parameter tyrekit knows, in .tir section order."""
 
 
+class StraightRunning(NamedTuple):
+    """A tyre at straight running (section 4.3.4): offsets, near-origin stiffnesses and their equivalents."""
+
+    alpha_ply: float
+    """Equivalent ply-steer slip angle alpha_ply (4.107), (4.108) [rad]."""
+    gamma_con: float
+    """Equivalent conicity camber gamma_con (4.110), (4.111), on the side the tyre was measured on [rad]."""
+    delta_alpha0: float
+    """Slip angle offset Delta alpha_o = S_Hf at gamma = phi = 0 (4.115) [rad]."""
+    mzr0: float
+    """Residual torque at zero side force M_zr0 (4.117) [N m]."""
+    delta0: float
+    """Slip angle between zero M_z and zero F_y, delta_o = M_zr0 / C_M_alpha (4.109), (4.116) [rad]."""
+    c_f_alpha: float
+    """Cornering stiffness C_F_alpha = K_y_alpha0 (4.E25) [N/rad]."""
+    c_f_gamma: float
+    """Camber stiffness C_F_gamma = K_y_gamma0 (4.E30) [N/rad]."""
+    c_m_alpha: float
+    """Aligning stiffness C_M_alpha = D_t0 K_y_alpha0 (4.E48) [N m/rad]."""
+    c_m_gamma: float
+    """Camber torque stiffness C_M_gamma, first term of (4.E49) [N m/rad]."""
+
+
 class Params:
     """The numeric parameters of one tyre, by .tir key (case-insensitive), SI units.
 
@@ -138,6 +161,7 @@ class Tyre:
         limits: bool = True,
         turn_slip: bool = False,
         formulation: Optional[str] = None,
+        ply_conicity: Optional[str] = None,
         omega: Optional[ArrayLike] = None,
     ) -> SteadyState:
         """Steady-state Magic Formula 6.1.2 forces and moments (Pacejka 2012, section 4.3.2, (4.E1)-(4.E78)).
@@ -166,6 +190,10 @@ class Tyre:
         formulation : Magic Formula version of the equations, "mf61", "mf62" (MF 6.2 vertical model) or "mf52"
             (MF 5.2 forms of S_Hy, M_z, M_y, contact patch, relaxation lengths); default the file's own
             (``format``: mf61 -> "mf61", mf62 -> "mf62", mf52, mf50 and pac2002 -> "mf52").
+        ply_conicity : None (the straight-running offsets as fitted), "effective" (ply-steer and conicity as
+            the effective slip angle and camber of (4.118)-(4.121), worked out at nominal conditions, see
+            :meth:`straight_running`) or "effective-mirrored" (the same for the tyre mounted on the other side of
+            the car than it was measured on: gamma_con changes sign; see :func:`mirrored_on`).
         omega : wheel spin rate [rad/s]; default estimated from the rolling speed V_x + kappa |V_x| = R_e omega.
 
         Returns
@@ -193,8 +221,24 @@ class Tyre:
             limits=limits,
             turn_slip=turn_slip,
             formulation=formulation,
+            ply_conicity=ply_conicity,
         )
         return SteadyState.from_table(table, shape)
+
+    def straight_running(
+        self, fz: Optional[float] = None, p: Optional[float] = None, vx: Optional[float] = None
+    ) -> StraightRunning:
+        """Ply-steer and conicity at straight running (Pacejka 2012, section 4.3.4; NOTES.md 1.3).
+
+        fz [N], p [Pa], vx [m/s] default to the file's FNOMIN, NOMPRES, LONGVL. MF-Tyre forms, no limit checks.
+        """
+        params = self.params
+        values = self._core.straight_running(
+            float(params["FNOMIN"] if fz is None else fz),
+            float(params["NOMPRES"] if p is None else p),
+            float(params["LONGVL"] if vx is None else vx),
+        )
+        return StraightRunning(**values)
 
     def _evaluate(
         self,
@@ -213,6 +257,7 @@ class Tyre:
         limits: bool,
         turn_slip: bool,
         formulation: Optional[str] = None,
+        ply_conicity: Optional[str] = None,
     ) -> npt.NDArray[np.float64]:
         """(N, 29) outputs of N points given as contiguous float64 1-D arrays (see :meth:`steady_state`)."""
         return self._core.evaluate(
@@ -230,6 +275,7 @@ class Tyre:
             limits=limits,
             turn_slip=turn_slip,
             formulation=formulation,
+            ply_conicity=ply_conicity,
         )
 
     def __repr__(self) -> str:
@@ -248,3 +294,43 @@ def read_tir(path: PathLike) -> Tyre:
 def parse_tir(text: str, source: str = "<string>") -> Tyre:
     """Parse .tir property-file text; ``source`` names it in :class:`tyrekit.TirError` messages."""
     return Tyre(_core._Tyre.from_text(text, source))
+
+
+class Pull(NamedTuple):
+    """What running straight ahead asks of a vehicle (section 4.3.4, "Tire Pull"), ISO-W."""
+
+    steering_torque: float
+    """Torque about the vertical axis holding the front wheels straight [N m]."""
+    steer_angle: float
+    """Front-wheel steer angle needed, counter-clockwise positive [rad]."""
+    slip_angle: float
+    """Vehicle slip angle, that of the rear wheels [rad]."""
+
+
+Wheel = Tuple[Tyre, float, bool]
+"""(tyre, load [N], mirrored): mirrored = mounted on the other side of the car than it was measured on."""
+
+
+def mirrored_on(tyre: Tyre, side: str) -> bool:
+    """Whether ``tyre`` mounted on ``side`` ("left" or "right") runs mirrored to its TYRESIDE.
+
+    ValueError if ``side`` is neither, or the file does not say LEFT or RIGHT (then pass mirrored yourself).
+    """
+    if side.lower() not in ("left", "right"):
+        raise ValueError(f"side={side!r} is not 'left' or 'right'")
+    measured = (tyre.text("TYRESIDE") or "").strip().lower()
+    if measured not in ("left", "right"):
+        raise ValueError(f"the property file's TYRESIDE is {tyre.text('TYRESIDE')!r}, not LEFT or RIGHT: "
+                         "say whether the tyre is mirrored")
+    return measured != side.lower()
+
+
+def tyre_pull(front: Tuple[Wheel, Wheel], rear: Tuple[Wheel, Wheel]) -> Pull:
+    """Steering torque and steer angle a two-axle vehicle needs to run straight, from ply-steer and conicity.
+
+    ``front`` and ``rear`` are (left, right) wheels. Each axle's side forces sum to zero in the linear
+    near-origin model of section 4.3.4 (NOTES.md 1.3), with each wheel's stiffnesses at its load and the file's
+    nominal pressure and speed; conicity reverses on a mirrored wheel, ply-steer does not.
+    """
+    wheels = [(tyre._core, bool(mirrored), float(fz)) for tyre, fz, mirrored in (*front, *rear)]
+    return Pull(*_core.tyre_pull(*wheels))

@@ -8,8 +8,9 @@ use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2, PyReadonlyArray1};
 use pyo3::exceptions::{PyKeyError, PyOSError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::PyTuple;
+use pyo3::types::{PyDict, PyTuple};
 use std::path::{Path, PathBuf};
+use tyrekit_core::mf::ply_conicity::{straight_ahead, Corner, StraightRunning};
 use tyrekit_core::mf::{
     evaluate_batch, BatchInput, CamberInput, EvalError, Formulation, Model, Options, SlipAngleInput, N_OUTPUTS,
     OUTPUT_NAMES, OUTPUT_UNITS,
@@ -34,6 +35,9 @@ const SLIP_ANGLE_INPUTS: &[&str] = &["angle", "tangent"];
 const CAMBER_INPUTS: &[&str] = &["angle", "sine"];
 /// Accepted values of the `formulation` option (default: the property file's own).
 const FORMULATIONS: &[&str] = &["mf61", "mf62", "mf52"];
+/// Accepted values of the `ply_conicity` option (default: the offsets as fitted): the effective inputs of
+/// (4.118)-(4.121), for the tyre on the side it was measured on or mirrored to the other side.
+const PLY_CONICITY: &[&str] = &["effective", "effective-mirrored"];
 
 /// The Python exception for a core reader error, with `file`, `line`, `key` set.
 fn tir_error(py: Python<'_>, e: &CoreTirError) -> PyErr {
@@ -76,14 +80,15 @@ fn bad_option(option: &str, value: &str, valid: &[&str]) -> String {
     format!("{option}={value:?} is not one of {}", valid.join(", "))
 }
 
-/// Option strings as Python passes them: variant, slip_angle, camber, limits, turn_slip, formulation.
-type OptionArgs<'a> = (&'a str, Option<&'a str>, Option<&'a str>, bool, bool, Option<&'a str>);
+/// Option strings as Python passes them: variant, slip_angle, camber, limits, turn_slip, formulation,
+/// ply_conicity.
+type OptionArgs<'a> = (&'a str, Option<&'a str>, Option<&'a str>, bool, bool, Option<&'a str>, Option<&'a str>);
 
 /// The one mapping from option strings to core [`Options`]. `slip_angle` and `camber` default to the
 /// variant's own forms (angle/angle for mf-tyre, tangent/sine for book), `formulation` to `file_formulation`
 /// (the property file's own). Err is the ValueError message.
 fn parse_options(args: OptionArgs, file_formulation: Formulation) -> Result<Options, String> {
-    let (variant, slip_angle, camber, limits, turn_slip, formulation) = args;
+    let (variant, slip_angle, camber, limits, turn_slip, formulation, _) = args;
     let mut opts = match variant {
         "mf-tyre" => Options::default(),
         "book" => Options::book(),
@@ -118,7 +123,13 @@ fn parse_options(args: OptionArgs, file_formulation: Formulation) -> Result<Opti
 /// [`parse_options`] then [`Model::new`] for `tyre`, errors as Python exceptions.
 fn model_of(tyre: &Tyre, args: OptionArgs) -> PyResult<Model> {
     let opts = parse_options(args, Formulation::of(tyre.format)).map_err(PyValueError::new_err)?;
-    Model::new(tyre.params.clone(), opts).map_err(|e| eval_error(&e))
+    let model = Model::new(tyre.params.clone(), opts).map_err(|e| eval_error(&e))?;
+    match args.6 {
+        None => Ok(model),
+        Some("effective") => Ok(model.with_effective_ply_conicity(false)),
+        Some("effective-mirrored") => Ok(model.with_effective_ply_conicity(true)),
+        Some(other) => Err(PyValueError::new_err(bad_option("ply_conicity", other, PLY_CONICITY))),
+    }
 }
 
 /// The data of a 1-D float64 array, or ValueError if it is not contiguous.
@@ -269,7 +280,8 @@ impl PyTyre {
     /// Evaluate the steady-state model at N points given as contiguous float64 1-D arrays of equal length
     /// (SI units, ISO-W axes); returns an (N, 29) float64 array in OUTPUT_NAMES order.
     #[pyo3(signature = (fz, kappa, alpha, gamma, phit, vx, p, omega = None, *, variant = "mf-tyre",
-                        slip_angle = None, camber = None, limits = true, turn_slip = false, formulation = None))]
+                        slip_angle = None, camber = None, limits = true, turn_slip = false, formulation = None,
+                        ply_conicity = None))]
     #[allow(clippy::too_many_arguments)]
     fn evaluate<'py>(
         &self,
@@ -288,8 +300,10 @@ impl PyTyre {
         limits: bool,
         turn_slip: bool,
         formulation: Option<&str>,
+        ply_conicity: Option<&str>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let model = model_of(&self.inner, (variant, slip_angle, camber, limits, turn_slip, formulation))?;
+        let args = (variant, slip_angle, camber, limits, turn_slip, formulation, ply_conicity);
+        let model = model_of(&self.inner, args)?;
         let omega_slice = match &omega {
             Some(w) => Some(contiguous("omega", w)?),
             None => None,
@@ -317,6 +331,13 @@ impl PyTyre {
         Ok(table.into_pyarray(py))
     }
 
+    /// Stiffnesses, offsets and equivalent ply-steer slip angle and conicity camber at load `fz` [N], pressure
+    /// `p` [Pa] and speed `vx` [m/s] (section 4.3.4, NOTES.md 1.3), MF-Tyre forms without limit checks.
+    fn straight_running<'py>(&self, py: Python<'py>, fz: f64, p: f64, vx: f64) -> PyResult<Bound<'py, PyDict>> {
+        let model = model_of(&self.inner, ("mf-tyre", None, None, false, false, None, None))?;
+        straight_running_dict(py, &model.straight_running(fz, p, vx))
+    }
+
     fn __repr__(&self) -> String {
         format!("_Tyre(format={:?}, FNOMIN={})", format_name(self.inner.format), self.inner.params.FNOMIN)
     }
@@ -325,7 +346,7 @@ impl PyTyre {
 /// Check option strings as `evaluate` would, without evaluating (raises ValueError / NotImplementedError).
 #[pyfunction]
 #[pyo3(signature = (variant = "mf-tyre", slip_angle = None, camber = None, limits = true, turn_slip = false,
-                    formulation = None))]
+                    formulation = None, ply_conicity = None))]
 fn check_options(
     variant: &str,
     slip_angle: Option<&str>,
@@ -333,8 +354,49 @@ fn check_options(
     limits: bool,
     turn_slip: bool,
     formulation: Option<&str>,
+    ply_conicity: Option<&str>,
 ) -> PyResult<()> {
-    model_of(&Tyre::from_params(Params::default()), (variant, slip_angle, camber, limits, turn_slip, formulation)).map(|_| ())
+    let args = (variant, slip_angle, camber, limits, turn_slip, formulation, ply_conicity);
+    model_of(&Tyre::from_params(Params::default()), args).map(|_| ())
+}
+
+/// The straight-running figures of section 4.3.4 as a dict (see `Model::straight_running`).
+fn straight_running_dict<'py>(py: Python<'py>, s: &StraightRunning) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    let k = &s.stiffnesses;
+    for (key, value) in [
+        ("alpha_ply", s.equivalent.alpha_ply),
+        ("gamma_con", s.equivalent.gamma_con),
+        ("delta_alpha0", s.offsets.delta_alpha0),
+        ("mzr0", s.offsets.mzr0),
+        ("delta0", k.delta0(&s.offsets)),
+        ("c_f_alpha", k.c_f_alpha),
+        ("c_f_gamma", k.c_f_gamma),
+        ("c_m_alpha", k.c_m_alpha),
+        ("c_m_gamma", k.c_m_gamma),
+    ] {
+        d.set_item(key, value)?;
+    }
+    Ok(d)
+}
+
+/// Straight-ahead balance of a two-axle vehicle (section 4.3.4, tyre pull): each wheel is (tyre, mirrored, fz).
+/// Returns (steering_torque [N m], steer_angle [rad], slip_angle [rad]).
+#[pyfunction]
+fn tyre_pull(
+    front_left: (PyRef<'_, PyTyre>, bool, f64),
+    front_right: (PyRef<'_, PyTyre>, bool, f64),
+    rear_left: (PyRef<'_, PyTyre>, bool, f64),
+    rear_right: (PyRef<'_, PyTyre>, bool, f64),
+) -> PyResult<(f64, f64, f64)> {
+    let wheels = [&front_left, &front_right, &rear_left, &rear_right];
+    let models = wheels
+        .iter()
+        .map(|(t, _, _)| model_of(&t.inner, ("mf-tyre", None, None, false, false, None, None)))
+        .collect::<PyResult<Vec<Model>>>()?;
+    let corner = |i: usize| Corner { model: &models[i], mirrored: wheels[i].1, fz: wheels[i].2 };
+    let pull = straight_ahead([corner(0), corner(1)], [corner(2), corner(3)]);
+    Ok((pull.steering_torque, pull.steer_angle, pull.slip_angle))
 }
 
 #[pymodule]
@@ -342,6 +404,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add_class::<PyTyre>()?;
     m.add_function(wrap_pyfunction!(check_options, m)?)?;
+    m.add_function(wrap_pyfunction!(tyre_pull, m)?)?;
+    m.add("PLY_CONICITY", PyTuple::new(py, PLY_CONICITY)?)?;
     m.add("TirError", py.get_type::<TirError>())?;
     m.add("OUTPUT_NAMES", PyTuple::new(py, OUTPUT_NAMES)?)?;
     m.add("OUTPUT_UNITS", PyTuple::new(py, OUTPUT_UNITS)?)?;
@@ -364,20 +428,20 @@ mod tests {
     #[test]
     fn option_strings_map_to_core_options() {
         let f61 = Formulation::Mf61;
-        assert_eq!(parse_options(("mf-tyre", None, None, true, false, None), f61).ok(), Some(Options::default()));
-        let book = parse_options(("book", None, None, true, false, None), f61).ok();
+        assert_eq!(parse_options(("mf-tyre", None, None, true, false, None, None), f61).ok(), Some(Options::default()));
+        let book = parse_options(("book", None, None, true, false, None, None), f61).ok();
         assert_eq!(book, Some(Options { limits: true, ..Options::book() }));
-        let tan = parse_options(("mf-tyre", Some("tangent"), Some("sine"), false, false, None), f61).ok();
+        let tan = parse_options(("mf-tyre", Some("tangent"), Some("sine"), false, false, None, None), f61).ok();
         assert_eq!(tan.map(|o| (o.variant, o.slip_angle, o.camber, o.limits)),
                    Some((tyrekit_core::mf::Variant::MfTyre, SlipAngleInput::Tangent, CamberInput::Sine, false)));
-        let file = parse_options(("mf-tyre", None, None, true, true, None), Formulation::Mf52).ok();
+        let file = parse_options(("mf-tyre", None, None, true, true, None, None), Formulation::Mf52).ok();
         assert_eq!(file.map(|o| (o.formulation, o.turn_slip)), Some((Formulation::Mf52, true)));
-        let chosen = parse_options(("mf-tyre", None, None, true, false, Some("mf62")), Formulation::Mf52).ok();
+        let chosen = parse_options(("mf-tyre", None, None, true, false, Some("mf62"), None), Formulation::Mf52).ok();
         assert_eq!(chosen.map(|o| o.formulation), Some(Formulation::Mf62));
         for bad in [("tno", None, None), ("book", Some("tan"), None), ("book", None, Some("sin"))] {
-            assert!(parse_options((bad.0, bad.1, bad.2, true, false, None), f61).is_err());
+            assert!(parse_options((bad.0, bad.1, bad.2, true, false, None, None), f61).is_err());
         }
-        assert!(parse_options(("mf-tyre", None, None, true, false, Some("mf6")), f61).is_err());
+        assert!(parse_options(("mf-tyre", None, None, true, false, Some("mf6"), None), f61).is_err());
     }
 
     #[test]

@@ -71,7 +71,10 @@ pub(crate) fn combined(m: &Model, pt: &Point, z: &Zeta, f: &Forces) -> Aligning 
     let dr = pt.fz_floor
         * p.UNLOADED_RADIUS
         * ((p.QDZ6 + p.QDZ7 * dfz) * p.LRES * z.z2
-            + ((p.QDZ8 + p.QDZ9 * dfz) * (1.0 + p.PPZ2 * dpi) + (p.QDZ10 + p.QDZ11 * dfz) * gs.abs()) * gs * p.LKZC * z.z0)
+            + ((p.QDZ8 + p.QDZ9 * dfz) * (1.0 + p.PPZ2 * dpi) + (p.QDZ10 + p.QDZ11 * dfz) * pt.gamma_shift.abs())
+                * pt.gamma_shift
+                * p.LKZC
+                * z.z0)
         * pt.lmuy_star
         * sgn(pt.vx)
         * dr_cos

@@ -2,6 +2,7 @@
 
 use super::aligning::{self, Forces};
 use super::inputs::{has_nan, prepare};
+use super::ply_conicity::Effective;
 use super::turn_slip::Zeta;
 use super::variant::{Forms, Options};
 use super::{lateral, longitudinal, turn_slip, overturning, rolling, vertical, Input, Output, N_OUTPUTS};
@@ -37,6 +38,8 @@ pub struct Model {
     pub(crate) forms: Forms,
     /// q_Fz1 of (4.E68), from VERTICAL_STIFFNESS and q_Fz2 (NOTES.md 4.3).
     pub(crate) qfz1: f64,
+    /// Ply-steer and conicity as effective inputs (4.118)-(4.121), when asked for.
+    pub(crate) ply: Option<Effective>,
 }
 
 impl Model {
@@ -60,7 +63,7 @@ impl Model {
             return Err(EvalError::InvalidParameter { name, value, why: "must be a positive number" });
         }
         let qfz1 = vertical::stiffness_coefficient(&params);
-        Ok(Model { p: params, opts, forms: Forms::of(opts.variant, opts.formulation), qfz1 })
+        Ok(Model { p: params, opts, forms: Forms::of(opts.variant, opts.formulation), qfz1, ply: None })
     }
 
     /// The parameters the model evaluates.
@@ -83,22 +86,22 @@ impl Model {
         let (omega, re) = vertical::rolling_radius(self, &pt, cz0, input.omega);
         let mut z = if self.opts.turn_slip { turn_slip::spin(self, &pt, omega) } else { Zeta::NONE };
         let long = longitudinal::pure(self, &pt, &z);
-        let lat = lateral::pure(self, &pt, pt.gamma_s, &z);
+        let lat = lateral::pure(self, &pt, false, &z);
         let fx = longitudinal::g_x_alpha(self, &pt) * long.fx0; // (4.E50)
         let gyk = lateral::g_y_kappa(self, &pt, pt.gamma_s);
         let fy = gyk * lat.fy0 + lateral::s_vy_kappa(self, &pt, lat.muy, &z); // (4.E58)
         let fy_prime = if self.forms.mz_52 {
             // MF 5.2: F_y less its kappa-induced part, that part with mu_y at zero camber and no spin (NOTES.md 4.8)
-            let flat = if pt.gamma_s == 0.0 { lat } else { lateral::pure(self, &pt, 0.0, &z) };
+            let flat = if pt.gamma_s == 0.0 && pt.gamma_shift == 0.0 { lat } else { lateral::pure(self, &pt, true, &z) };
             fy - lateral::s_vy_kappa(self, &pt, flat.muy, &Zeta::NONE)
         } else if self.forms.book_fy_prime {
             // (4.E74): G_y_kappa and F_y0 with gamma = phi_t = 0, where every zeta is 1
-            let flat = if pt.gamma_s == 0.0 && !self.opts.turn_slip { lat } else { lateral::pure(self, &pt, 0.0, &Zeta::NONE) };
+            let flat = if pt.gamma_s == 0.0 && pt.gamma_shift == 0.0 && !self.opts.turn_slip { lat } else { lateral::pure(self, &pt, true, &Zeta::NONE) };
             lateral::g_y_kappa(self, &pt, 0.0) * flat.fy0
         } else {
             // MF-Tyre: G_y_kappa at the actual camber, F_y0 at gamma* = 0 with the spin factors kept
             // (NOTES.md 3.10 item 16, 7 item 6)
-            let flat = if pt.gamma_s == 0.0 { lat } else { lateral::pure(self, &pt, 0.0, &z) };
+            let flat = if pt.gamma_s == 0.0 && pt.gamma_shift == 0.0 { lat } else { lateral::pure(self, &pt, true, &z) };
             gyk * flat.fy0
         };
         if self.opts.turn_slip {

@@ -43,6 +43,9 @@ pub(crate) struct Point {
     pub alpha_s: f64,
     /// gamma* (4.E4) [-].
     pub gamma_s: f64,
+    /// The camber of the shifts (4.E27), (4.E28), (4.E47): gamma*, or gamma*_eff = sin(gamma + gamma_con) (4.119)
+    /// in the effective ply-steer and conicity formulation [-].
+    pub gamma_shift: f64,
     /// cos'alpha (4.E6) [-].
     pub cos_prime_alpha: f64,
     /// lambda*_mux, lambda*_muy (4.E7).
@@ -103,13 +106,16 @@ pub(crate) fn prepare(m: &Model, input: &Input) -> Point {
     let dfz = (fz - fz0_adapted) / fz0_adapted; // (4.E2a)
     let dpi = (pressure - p.NOMPRES) / p.NOMPRES; // (4.E2b)
     let tan_alpha = alpha.tan();
+    let (ply, con) = m.ply.map_or((0.0, 0.0), |e| (e.eq.alpha_ply, e.eq.gamma_con));
     let alpha_s = match m.opts.slip_angle {
-        SlipAngleInput::Angle => alpha,
-        SlipAngleInput::Tangent => tan_alpha * sgn(vx), // (4.E3)
+        SlipAngleInput::Angle => alpha + ply * sgn(vx), // ply-steer reverses with the rolling direction (4.118)
+        SlipAngleInput::Tangent if m.forms.book_reverse => (tan_alpha + ply) * sgn(vx), // (4.E3), (4.118)
+        // MF-Tyre's F_y0 sign change for V_x < 0 already reverses the ply-steer term (NOTES.md 3.3)
+        SlipAngleInput::Tangent => tan_alpha * sgn(vx) + ply,
     };
-    let gamma_s = match m.opts.camber {
-        CamberInput::Angle => gamma,
-        CamberInput::Sine => gamma.sin(), // (4.E4)
+    let (gamma_s, gamma_shift) = match m.opts.camber {
+        CamberInput::Angle => (gamma, gamma + con),
+        CamberInput::Sine => (gamma.sin(), (gamma + con).sin()), // (4.E4), (4.119)
     };
     // Slip and contact-centre velocities, ISO-W: V_sx = -kappa |V_x|, V_sy = tan(alpha) |V_x| (NOTES.md 1.1, 4.E3).
     let vsx = -kappa * vx.abs();
@@ -140,6 +146,7 @@ pub(crate) fn prepare(m: &Model, input: &Input) -> Point {
         dpi,
         alpha_s,
         gamma_s,
+        gamma_shift,
         cos_prime_alpha,
         lmux_star,
         lmuy_star,

@@ -46,23 +46,26 @@ pub(crate) fn camber_stiffness(m: &Model, pt: &Point) -> f64 {
     pt.fz * (p.PKY6 + p.PKY7 * pt.dfz) * (1.0 + p.PPY5 * pt.dpi) * p.LKYC // (4.E30)
 }
 
-/// F_y0 at camber `gamma_s` (the actual gamma*, or 0 for F'_y of (4.E74)), (4.E19)-(4.E30).
-pub(crate) fn pure(m: &Model, pt: &Point, gamma_s: f64, z: &Zeta) -> PureLateral {
+/// F_y0 (4.E19)-(4.E30) at the actual camber, or with gamma* = 0 (`flat`) for F'_y of (4.E74).
+pub(crate) fn pure(m: &Model, pt: &Point, flat: bool, z: &Zeta) -> PureLateral {
     let p = &m.p;
     let (fz, dfz, dpi) = (pt.fz, pt.dfz, pt.dpi);
+    let (gamma_s, gamma_shift) = if flat { (0.0, 0.0) } else { (pt.gamma_s, pt.gamma_shift) };
     let g2 = gamma_s * gamma_s;
     let kya = cornering_stiffness(m, pt, gamma_s, z.z3);
-    let svyg = fz * (p.PVY3 + p.PVY4 * dfz) * gamma_s * p.LKYC * pt.lmuy_prime * z.z2; // (4.E28)
+    let svyg = fz * (p.PVY3 + p.PVY4 * dfz) * gamma_shift * p.LKYC * pt.lmuy_prime * z.z2; // (4.E28), (4.119)
     let kya_prime = kya + EPS * sgn_plus(kya); // (4.E39)
     let zeta4 = 1.0 + z.s_hy_phi - (1.0 - z.z0) * svyg / kya_prime; // (4.84); 1 without turn slip (zeta_0 = 1)
     let camber_shift = if m.forms.shift_52 {
-        p.PHY3 * gamma_s * p.LKYC // MF 5.2 (NOTES.md 4.8)
+        p.PHY3 * gamma_shift * p.LKYC // MF 5.2 (NOTES.md 4.8)
     } else {
-        z.z0 * (camber_stiffness(m, pt) * gamma_s - svyg) / kya_prime // (4.E27), zeta_0 on the fraction (NOTES.md 1.1)
+        z.z0 * (camber_stiffness(m, pt) * gamma_shift - svyg) / kya_prime // (4.E27), zeta_0 on the fraction (NOTES.md 1.1)
     };
-    let shy = ((p.PHY1 + p.PHY2 * dfz) * p.LHY + camber_shift + zeta4 - 1.0) * pt.ws; // (4.E27), (4.81); low speed
-    // factor of NOTES.md 5.2
-    let svy = (fz * (p.PVY1 + p.PVY2 * dfz) * p.LVY * pt.lmuy_prime * z.z2 + svyg) * pt.ws; // (4.E29)
+    // Effective ply-steer and conicity: the vertical shift moved back along the tangent at F_y = 0 (4.120), (4.121).
+    let dsvy = m.ply.map_or(0.0, |e| fz * ((e.pvy1 + e.pvy2 * dfz) - (p.PVY3 + p.PVY4 * dfz) * e.eq.gamma_con));
+    let shy = ((p.PHY1 + p.PHY2 * dfz) * p.LHY + camber_shift + zeta4 - 1.0 - dsvy / kya_prime) * pt.ws; // (4.E27),
+    // (4.81), (4.121); low-speed factor of NOTES.md 5.2
+    let svy = (fz * (p.PVY1 + p.PVY2 * dfz) * p.LVY * pt.lmuy_prime * z.z2 + svyg + dsvy) * pt.ws; // (4.E29), (4.120)
     let alpha_y = pt.alpha_s + shy; // (4.E20)
     let cy = p.PCY1 * p.LCY; // (4.E21)
     let muy = (p.PDY1 + p.PDY2 * dfz) * (1.0 + p.PPY3 * dpi + p.PPY4 * dpi * dpi) * (1.0 - p.PDY3 * g2)

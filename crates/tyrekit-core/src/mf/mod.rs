@@ -9,6 +9,7 @@ mod inputs;
 mod lateral;
 mod longitudinal;
 mod overturning;
+pub mod ply_conicity;
 mod rolling;
 #[cfg(test)]
 mod tests;

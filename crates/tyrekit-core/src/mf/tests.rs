@@ -242,7 +242,7 @@ fn combined_slip_reduces_to_pure_slip() {
             let alpha = -0.3 + 0.015 * i as f64;
             let input = point(4500.0, 0.0, alpha, 0.02);
             let pt = prepare(&m, &input);
-            let pure = lateral::pure(&m, &pt, pt.gamma_s, &Zeta::NONE).fy0;
+            let pure = lateral::pure(&m, &pt, false, &Zeta::NONE).fy0;
             assert_eq!(m.evaluate(&input).fy, pure, "{opts:?} alpha {alpha}");
         }
     }
@@ -261,7 +261,7 @@ fn slopes_at_the_curve_centre_are_the_slip_stiffnesses() {
         let kxk = at(centre, 0.0).kxk;
         assert!((slope - kxk).abs() < 1e-5 * kxk.abs(), "Fz {fz}: dFx/dkappa {slope} vs K_xkappa {kxk}");
         let pt = prepare(&m, &point(fz, 0.0, 0.0, 0.0));
-        let centre = -lateral::pure(&m, &pt, 0.0, &Zeta::NONE).shy; // alpha_y = 0 (4.E20)
+        let centre = -lateral::pure(&m, &pt, true, &Zeta::NONE).shy; // alpha_y = 0 (4.E20)
         let slope = (at(0.0, centre + h).fy - at(0.0, centre - h).fy) / (2.0 * h);
         let kya = at(0.0, centre).kya;
         assert!((slope - kya).abs() < 1e-5 * kya.abs(), "Fz {fz}: dFy/dalpha {slope} vs K_yalpha {kya}");
@@ -407,7 +407,7 @@ fn peak_spin_torque_tends_to_its_asymptote_and_starts_with_the_camber_torque_sti
         let input = Input { phit, ..point(4500.0, 0.0, 0.0, 0.0) };
         let pt = prepare(&m, &input);
         let mut z = turn_slip::spin(&m, &pt, 0.0);
-        let muy = lateral::pure(&m, &pt, 0.0, &z).muy;
+        let muy = lateral::pure(&m, &pt, true, &z).muy;
         turn_slip::spin_moment(&m, &pt, &mut z, muy, 1.0);
         (z.z8 - 1.0, muy, pt.dfz) // (4.92)
     };
@@ -516,11 +516,96 @@ fn mf52_forms_replace_the_mf61_ones() {
     let m = Model::new(p.clone(), Options { formulation: Formulation::Mf52, limits: false, ..Options::default() }).unwrap();
     let o = m.evaluate(&point(4000.0, 0.0, 0.0, 0.05));
     let pt = prepare(&m, &point(4000.0, 0.0, 0.0, 0.05));
-    let lat = lateral::pure(&m, &pt, pt.gamma_s, &Zeta::NONE);
+    let lat = lateral::pure(&m, &pt, false, &Zeta::NONE);
     assert!((lat.shy - (p.PHY1 + p.PHY3 * 0.05)).abs() < 1e-15, "S_Hy {}", lat.shy);
     assert_eq!(o.two_b, p.WIDTH);
     let load = 4000.0 / p.FNOMIN;
     assert!((o.two_a - 2.0 * p.UNLOADED_RADIUS * (1.1 * load + 0.6 * load.sqrt())).abs() < 1e-15);
     let my = -p.UNLOADED_RADIUS * 4000.0 * p.LMY * (p.QSY1 + p.QSY2 * o.fx / p.FNOMIN + p.QSY3 * 20.0 / p.LONGVL);
     assert!((o.my - my).abs() < 1e-12 * my.abs(), "M_y {} vs {my}", o.my);
+}
+
+fn with_offsets() -> Params {
+    // Straight-running offsets (p_Hy1, p_Vy1, q_Dz6) on a set without longitudinal offsets, so that F_x = 0 at kappa = 0.
+    let mut p = reference_like();
+    for (name, value) in [("PHY1", 0.003), ("PVY1", 0.02), ("QDZ6", 0.004), ("PHX1", 0.0), ("PVX1", 0.0)] {
+        p.set(name, value);
+    }
+    p
+}
+
+#[test]
+fn ply_steer_and_conicity_round_trip_through_their_equivalents() {
+    let m = Model::new(with_offsets(), Options::default()).unwrap();
+    let s = m.straight_running(4000.0, 230000.0, 20.0);
+    let back = s.stiffnesses.offsets(&s.equivalent);
+    assert!((back.delta_alpha0 - s.offsets.delta_alpha0).abs() <= 1e-16, "{back:?} vs {:?}", s.offsets);
+    assert!((back.mzr0 - s.offsets.mzr0).abs() <= 1e-14 * s.offsets.mzr0.abs(), "{back:?} vs {:?}", s.offsets);
+    // (4.109), (4.116): delta_o = M_zr0 / C_Malpha, and D2 of NOTES.md 1.3: delta_o = gamma_con (C_Fg/C_Fa + C_Mg/C_Ma).
+    let k = s.stiffnesses;
+    let d2 = s.equivalent.gamma_con * (k.c_f_gamma / k.c_f_alpha + k.c_m_gamma / k.c_m_alpha);
+    assert!((k.delta0(&s.offsets) - d2).abs() <= 1e-14 * d2.abs());
+    assert!(s.equivalent.alpha_ply != 0.0 && s.equivalent.gamma_con != 0.0);
+}
+
+#[test]
+fn effective_characteristics_pass_through_the_origin_at_zero_effective_camber() {
+    // Figure 4.24: with (4.118)-(4.121), F_y and M_z vanish at alpha_eff = gamma_eff = 0.
+    for opts in [Options { limits: false, ..Options::default() }, Options::book()] {
+        let base = Model::new(with_offsets(), opts).unwrap();
+        let eff = base.with_effective_ply_conicity(false);
+        let eq = base.straight_running(base.p.FNOMIN, base.p.NOMPRES, base.p.LONGVL).equivalent;
+        let alpha = if opts.slip_angle == SlipAngleInput::Tangent { (-eq.alpha_ply).atan() } else { -eq.alpha_ply };
+        let input = Input { vx: base.p.LONGVL, p: base.p.NOMPRES, ..point(base.p.FNOMIN, 0.0, alpha, -eq.gamma_con) };
+        let o = eff.evaluate(&input);
+        // (to the curvature of F_y over the small shift (4.121): 0.008 N here against an 80 N offset)
+        assert!(o.fy.abs() < 1e-5 * base.p.FNOMIN, "{opts:?}: F_y {}", o.fy);
+        assert!(o.mz.abs() < 1e-5 * base.p.FNOMIN * base.p.UNLOADED_RADIUS, "{opts:?}: M_z {}", o.mz);
+        // and the original model has its offsets there
+        let straight = base.evaluate(&Input { alpha: 0.0, gamma: 0.0, ..input });
+        assert!(straight.fy.abs() > 10.0 && straight.mz.abs() > 1.0);
+    }
+}
+
+#[test]
+fn backward_rolling_reverses_the_ply_steer_force_but_not_the_conicity_force() {
+    // Figure 4.20, with the effective inputs of (4.118), (4.119), in both variants.
+    for opts in [Options { limits: false, ..Options::default() }, Options::book()] {
+        let base = Model::new(with_offsets(), opts).unwrap();
+        let s = base.straight_running(base.p.FNOMIN, base.p.NOMPRES, base.p.LONGVL);
+        let eff = base.with_effective_ply_conicity(false);
+        let at = |vx: f64| eff.evaluate(&Input { vx, p: base.p.NOMPRES, ..point(base.p.FNOMIN, 0.0, 0.0, 0.0) }).fy;
+        let (forward, backward) = (at(base.p.LONGVL), at(-base.p.LONGVL));
+        let conicity = 0.5 * (forward + backward);
+        let ply = 0.5 * (forward - backward);
+        let k = s.stiffnesses;
+        // near the origin F_ply = C_Falpha alpha_ply (4.108), F_con = C_Fgamma gamma_con (4.111)
+        let (f_ply, f_con) = (k.c_f_alpha * s.equivalent.alpha_ply, k.c_f_gamma * s.equivalent.gamma_con);
+        assert!((ply - f_ply).abs() < 0.02 * f_ply.abs(), "{opts:?}: ply {ply} vs {f_ply}");
+        assert!((conicity - f_con).abs() < 0.02 * f_con.abs(), "{opts:?}: conicity {conicity} vs {f_con}");
+    }
+}
+
+#[test]
+fn tyre_pull_follows_the_seed() {
+    use ply_conicity::{straight_ahead, Corner};
+    let m = Model::new(with_offsets(), Options::default()).unwrap();
+    let s = m.straight_running(4000.0, m.p.NOMPRES, m.p.LONGVL);
+    let wheel = |mirrored| Corner { model: &m, mirrored, fz: 4000.0 };
+    // Identical tyres, the right ones turned around: conicity forces and moments cancel, no steer needed, and the
+    // vehicle runs at the rear wheels' slip angle -alpha_ply.
+    let pull = straight_ahead([wheel(false), wheel(true)], [wheel(false), wheel(true)]);
+    assert!(pull.steering_torque.abs() < 1e-9 && pull.steer_angle.abs() < 1e-15, "{pull:?}");
+    assert!((pull.slip_angle + s.equivalent.alpha_ply).abs() < 1e-15);
+    // Conicity pointing the same way on both front wheels: the steering torque opposes their residual torques.
+    let pull = straight_ahead([wheel(false), wheel(false)], [wheel(false), wheel(true)]);
+    assert!((pull.steering_torque + 2.0 * s.offsets.mzr0).abs() < 1e-9 * s.offsets.mzr0.abs(), "{pull:?}");
+    // Different ply-steer front and rear: the front wheels steer by the difference of the ply-steer angles.
+    let mut p = with_offsets();
+    p.PHY1 = -0.004;
+    let other = Model::new(p, Options::default()).unwrap();
+    let rear = other.straight_running(4000.0, m.p.NOMPRES, m.p.LONGVL).equivalent.alpha_ply;
+    let back = |mirrored| Corner { model: &other, mirrored, fz: 4000.0 };
+    let pull = straight_ahead([wheel(false), wheel(true)], [back(false), back(true)]);
+    assert!((pull.steer_angle - (s.equivalent.alpha_ply - rear)).abs() < 1e-15, "{pull:?}");
 }
