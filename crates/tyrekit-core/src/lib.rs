@@ -6,6 +6,7 @@
 pub mod curve;
 pub mod mf;
 pub mod params;
+pub mod similarity;
 pub mod tir;
 pub mod tyre;
 pub mod units;
