@@ -5,6 +5,7 @@
 
 pub mod curve;
 pub mod mf;
+pub mod overturning;
 pub mod params;
 pub mod similarity;
 pub mod tir;
