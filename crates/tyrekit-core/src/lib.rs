@@ -5,7 +5,9 @@
 
 pub mod curve;
 pub mod mf;
+pub mod overturning;
 pub mod params;
+pub mod similarity;
 pub mod tir;
 pub mod tyre;
 pub mod units;
