@@ -94,9 +94,8 @@ pub(crate) fn g_y_kappa(m: &Model, pt: &Point, gamma_s: f64) -> f64 {
         e = e.min(1.0); // (<= 1) of (4.E64)
     }
     let shyk = p.RHY1 + p.RHY2 * pt.dfz; // (4.E65)
-    let kappa_big_s = pt.kappa + shyk; // (4.E61)
     let b = (p.RBY1 + p.RBY4 * gamma_s * gamma_s) * curve::cos_atan(p.RBY2 * (pt.alpha_s - p.RBY3)) * p.LYKA; // (4.E62)
-    curve::cosine(b, c, 1.0, e, kappa_big_s) / curve::cosine(b, c, 1.0, e, shyk) // (4.E59), (4.E60)
+    curve::weighting(b, c, e, shyk, pt.kappa) // (4.E59)-(4.E61)
 }
 
 /// The kappa-induced side force S_Vy_kappa (4.E66), (4.E67) [N], with `muy` of F_y0 (4.E23).

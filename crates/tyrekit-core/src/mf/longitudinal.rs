@@ -55,7 +55,6 @@ pub(crate) fn g_x_alpha(m: &Model, pt: &Point) -> f64 {
         e = e.min(1.0); // (<= 1) of (4.E56)
     }
     let shxa = p.RHX1; // (4.E57)
-    let alpha_big_s = pt.alpha_s + shxa; // (4.E53)
     let b = (p.RBX1 + p.RBX3 * pt.gamma_s * pt.gamma_s) * curve::cos_atan(p.RBX2 * pt.kappa) * p.LXAL; // (4.E54)
-    curve::cosine(b, c, 1.0, e, alpha_big_s) / curve::cosine(b, c, 1.0, e, shxa) // (4.E51), (4.E52)
+    curve::weighting(b, c, e, shxa, pt.alpha_s) // (4.E51)-(4.E53)
 }
