@@ -103,7 +103,9 @@ pub(crate) fn combined(m: &Model, pt: &Point, z: &Zeta, f: &Forces) -> Aligning 
         p.UNLOADED_RADIUS * (p.SSZ1 + p.SSZ2 * (f.fy / p.FNOMIN) + (p.SSZ3 + p.SSZ4 * dfz) * pt.gamma) * p.LS
     };
     let mzr_cos = if forms.mzr_cos_prime { pt.cos_prime_alpha } else { 1.0 }; // NOTES.md 3.10 item 13
-    let mzr = dr * (cr * (br * alpha_r_eq).atan()).cos() * mzr_cos * pt.ws; // (4.E75)
+    // (4.E75); C_r = zeta_7 = 1 without turn slip, where cos(arctan x) = 1/sqrt(1 + x^2) saves two calls
+    let shape = if cr == 1.0 { curve::cos_atan(br * alpha_r_eq) } else { (cr * (br * alpha_r_eq).atan()).cos() };
+    let mzr = dr * shape * mzr_cos * pt.ws;
     let trail_scale = if forms.trail_lfzo { p.LFZO } else { 1.0 }; // NOTES.md 3.10 item 11
     let t = curve::cosine(bt, ct, dt, et, alpha_t_eq) * pt.cos_prime_alpha * trail_scale * pt.ws; // (4.E73)
     let mz = -t * f.fy_prime + mzr + s * f.fx; // (4.E71), (4.E72)

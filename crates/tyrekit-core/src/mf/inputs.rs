@@ -76,8 +76,11 @@ pub(crate) fn prepare(m: &Model, input: &Input) -> Point {
     let mut fz = fz_raw;
     let mut fz_floor = fz_raw;
     let mut ws = 1.0;
+    let tan_alpha_in = input.alpha.tan();
     if m.opts.limits {
-        phit *= input.alpha.cos(); // MFeval's empirical turn-slip projection, NOTES.md section 5.1 step 3a
+        if phit != 0.0 {
+            phit *= input.alpha.cos(); // MFeval's empirical turn-slip projection, NOTES.md section 5.1 step 3a
+        }
         if vx.abs() <= p.VXLOW {
             ws = 0.5 * (1.0 - (PI * vx / p.VXLOW).cos()); // NOTES.md section 5.2
             let r = vx.abs() / p.VXLOW;
@@ -87,7 +90,7 @@ pub(crate) fn prepare(m: &Model, input: &Input) -> Point {
         if vx < 0.0 {
             phit = -phit;
         }
-        let slip_speed = vx.abs() + (vx * input.alpha.tan()).abs();
+        let slip_speed = vx.abs() + (vx * tan_alpha_in).abs();
         if slip_speed < p.VXLOW {
             alpha *= slip_speed / p.VXLOW;
         }
@@ -105,7 +108,7 @@ pub(crate) fn prepare(m: &Model, input: &Input) -> Point {
     let fz0_adapted = p.LFZO * p.FNOMIN; // (4.E1)
     let dfz = (fz - fz0_adapted) / fz0_adapted; // (4.E2a)
     let dpi = (pressure - p.NOMPRES) / p.NOMPRES; // (4.E2b)
-    let tan_alpha = alpha.tan();
+    let tan_alpha = if alpha == input.alpha { tan_alpha_in } else { alpha.tan() };
     let (ply, con) = m.ply.map_or((0.0, 0.0), |e| (e.eq.alpha_ply, e.eq.gamma_con));
     let alpha_s = match m.opts.slip_angle {
         SlipAngleInput::Angle => alpha + ply * sgn(vx), // ply-steer reverses with the rolling direction (4.118)
