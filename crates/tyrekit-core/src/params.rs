@@ -236,9 +236,9 @@ param_table! {
         LMP   = 1.0, None, true, "lambda_Mphi: parking (spin) moment (4.95)";
         LMUV  = 0.0, None, true, "lambda_muV: friction decay with slip speed (4.E7; book variant only, MF-Tyre ignores it)";
         LCZ   = 1.0, None, false, "lambda_Cz: radial stiffness";
-        LGAX  = 1.0, None, true, "MF 5.2 / PAC2002: camber scaling of Fx";
-        LGAY  = 1.0, None, true, "MF 5.2 / PAC2002: camber scaling of Fy";
-        LGAZ  = 1.0, None, true, "MF 5.2 / PAC2002: camber scaling of Mz";
+        LGAX  = 1.0, None, false, "MF 5.2 / PAC2002: camber scaling of Fx (not applied: MFeval ignores it too)";
+        LGAY  = 1.0, None, false, "MF 5.2 / PAC2002: camber scaling of Fy (not applied: MFeval ignores it too)";
+        LGAZ  = 1.0, None, false, "MF 5.2 / PAC2002: camber scaling of Mz (not applied: MFeval ignores it too)";
         LGYR  = 1.0, None, false, "MF 5.2 / PAC2002: gyroscopic torque scaling";
         LSGKP = 1.0, None, true, "MF 5.2: longitudinal relaxation length scaling";
         LSGAL = 1.0, None, true, "MF 5.2: lateral relaxation length scaling";
