@@ -15,6 +15,7 @@ from importlib.metadata import PackageNotFoundError, version
 from tyrekit._core import OUTPUT_NAMES, OUTPUT_UNITS, TirError
 from tyrekit.figures import KeyFigures, key_figures
 from tyrekit.compat import MFEVAL_COLUMNS, mfeval
+from tyrekit.examples import example_tyre
 from tyrekit.result import SteadyState
 from tyrekit.tyre import PARAMETERS, ParamInfo, Params, Tyre, parse_tir, read_tir
 
@@ -34,6 +35,7 @@ __all__ = [
     "SteadyState",
     "TirError",
     "Tyre",
+    "example_tyre",
     "key_figures",
     "mfeval",
     "parse_tir",
