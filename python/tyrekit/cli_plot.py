@@ -55,7 +55,7 @@ examples:
 
 DEMO_EPILOG = f"""\
 Evaluates the example tyre shipped with tyrekit ({EXAMPLE_TIR}, from MFeval 4.0, BSD-3), writes
-its datasheet to DIR/{DEMO_FILE} and prints the file's path.
+its datasheet to DIR/{DEMO_FILE} and prints the file's absolute path.
 
 examples:
   tyrekit demo
@@ -152,7 +152,8 @@ def run_demo(args: argparse.Namespace) -> int:
     plot = _plot()
     directory = Path(args.output_dir)
     directory.mkdir(parents=True, exist_ok=True)
-    _save(plot.datasheet(example_tyre(), name=f"{EXAMPLE_TIR} (tyrekit example)"), str(directory / DEMO_FILE))
+    _save(plot.datasheet(example_tyre(), name=f"{EXAMPLE_TIR} (tyrekit example)"),
+          str((directory / DEMO_FILE).resolve()))
     return 0
 
 
