@@ -24,7 +24,7 @@ import math
 import textwrap
 from dataclasses import dataclass
 from types import MappingProxyType
-from typing import Any, Dict, List, Mapping, NamedTuple, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, List, Literal, Mapping, NamedTuple, Optional, Sequence, Tuple, Union, cast
 
 import numpy as np
 import numpy.typing as npt
@@ -35,6 +35,7 @@ try:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
     from matplotlib.lines import Line2D
+    from matplotlib.transforms import Bbox
 except ImportError as e:
     raise ImportError(
         "tyrekit.plot needs matplotlib >= 3.6: python -m pip install \"tyrekit[plot]\" (or matplotlib)"
@@ -50,11 +51,11 @@ POINTS = 121
 """Points of a default sweep."""
 LOAD_FACTORS = (0.5, 1.0, 1.5)
 """Default curve loads of the pure-slip views, as multiples of FNOMIN [-]."""
-COMBINED_ALPHA_DEG = (1.0, 2.0, 4.0, 8.0)
-"""Default slip angles of the curves of constant alpha in combined slip [deg]."""
+COMBINED_ALPHA = tuple(math.radians(a) for a in (1.0, 2.0, 4.0, 8.0))
+"""Default slip angles of the curves of constant alpha in combined slip: 1, 2, 4, 8 deg [rad]."""
 COMBINED_KAPPA = (-0.1, -0.03, 0.0, 0.03, 0.1)
 """Default longitudinal slips of the curves of constant kappa in combined slip [-]."""
-LINESTYLES = ("-", "--", ":", "-.")
+LINESTYLES: Tuple[Literal["-", "--", ":", "-."], ...] = ("-", "--", ":", "-.")
 """Line style of the first, second, ... tyre of a comparison (colours tell the curves apart)."""
 INPUTS = ("fz", "gamma", "kappa", "alpha", "vx")
 """Inputs a view can sweep or hold, in the order their curve values are combined."""
@@ -146,9 +147,9 @@ class _Family:
 def entries(tyres: Tyres) -> List[Entry]:
     """The tyres of a view as :class:`Entry` items; unlabelled tyres are called "tyre 1", "tyre 2", ...
 
-    Raises TypeError for an item that is none of Tyre, (label, Tyre) or (label, Tyre, options).
+    Raises TypeError for an item that is none of Tyre, (label, Tyre) or (label, Tyre, options), ValueError for none.
     """
-    items = [tyres] if isinstance(tyres, Tyre) or _is_labelled(tyres) else list(tyres)  # type: ignore[arg-type]
+    items: List[Any] = [tyres] if isinstance(tyres, Tyre) or _is_labelled(tyres) else list(cast(Sequence[Any], tyres))
     if not items:
         raise ValueError("no tyres to plot")
     result = []
@@ -223,8 +224,8 @@ def sweep(
     given: Dict[str, Optional[Values]] = {"fz": fz, "gamma": gamma, "kappa": kappa, "alpha": alpha, "vx": vx}
     if given[over] is not None:
         raise ValueError(f"{over} is swept: give its values as values=..., not {over}=...")
-    defaults = {"fz": [factor * first["FNOMIN"] for factor in LOAD_FACTORS], "gamma": 0.0, "kappa": 0.0,
-                "alpha": 0.0}
+    defaults: Dict[str, Values] = {"fz": [factor * first["FNOMIN"] for factor in LOAD_FACTORS], "gamma": 0.0,
+                                   "kappa": 0.0, "alpha": 0.0}
     given = {name: defaults.get(name) if v is None and name != over else v for name, v in given.items()}
     swept = _default_sweep(over, first["FNOMIN"], first["LONGVL"]) if values is None else values
     family = _family(over, np.asarray(swept, dtype=np.float64).ravel(), given, x or over, ys)
@@ -254,7 +255,7 @@ def _family(
 
 
 def _evaluate(entry: Entry, family: _Family) -> SteadyState:
-    inputs = family.inputs()
+    inputs: Dict[str, Any] = family.inputs()
     clash = sorted(set(inputs) & set(entry.options))
     if clash:
         raise ValueError(f"the options of {entry.label!r} set {', '.join(clash)}, which this view sets itself")
@@ -374,7 +375,7 @@ def mzr_alpha(tyres: Tyres, fz: Optional[Values] = None, gamma: Values = 0.0, *,
     return sweep(tyres, "alpha", "mzr", values=alpha, fz=fz, gamma=gamma, kappa=kappa, ax=ax)
 
 
-def fy_fx(tyres: Tyres, alpha: Values = tuple(a / DEG for a in COMBINED_ALPHA_DEG), fz: Optional[Values] = None,
+def fy_fx(tyres: Tyres, alpha: Values = COMBINED_ALPHA, fz: Optional[Values] = None,
           *, gamma: Values = 0.0, kappa: Optional[npt.ArrayLike] = None, ax: Optional[Axes] = None) -> Axes:
     """Combined slip: F_y [kN] against F_x [kN] along curves of constant slip angle ``alpha`` [rad] while kappa
     runs through ``kappa`` [-] (default -0.3..0.3), at load ``fz`` [N] (default FNOMIN) and camber ``gamma`` [rad]."""
@@ -389,7 +390,7 @@ def fx_fy(tyres: Tyres, kappa: Values = COMBINED_KAPPA, fz: Optional[Values] = N
     return sweep(tyres, "alpha", "fx", x="fy", values=alpha, fz=_loads(tyres, fz), gamma=gamma, kappa=kappa, ax=ax)
 
 
-def mz_fx(tyres: Tyres, alpha: Values = tuple(a / DEG for a in COMBINED_ALPHA_DEG), fz: Optional[Values] = None,
+def mz_fx(tyres: Tyres, alpha: Values = COMBINED_ALPHA, fz: Optional[Values] = None,
           *, gamma: Values = 0.0, kappa: Optional[npt.ArrayLike] = None, ax: Optional[Axes] = None) -> Axes:
     """Combined slip: M_z [N m] against F_x [kN]; arguments as :func:`fy_fx`."""
     return sweep(tyres, "kappa", "mz", x="fx", values=kappa, fz=_loads(tyres, fz), gamma=gamma, alpha=alpha, ax=ax)
@@ -428,7 +429,7 @@ def my_vx(tyres: Tyres, fz: Optional[Values] = None, *, vx: Optional[npt.ArrayLi
     return sweep(tyres, "vx", "my", values=vx, fz=fz, ax=ax)
 
 
-VIEWS = MappingProxyType({
+VIEWS: Mapping[str, Callable[..., Axes]] = MappingProxyType({
     "fx_kappa": fx_kappa,
     "fy_alpha": fy_alpha,
     "mz_alpha": mz_alpha,
@@ -501,7 +502,7 @@ def _key_figures_panel(ax: Axes, tyre: Tyre) -> None:
     cells = [[q, f"{v:.4g}", u] for q, v, u in rows]
     for column, part in enumerate((cells[:half], cells[half:])):
         table = ax.table(cellText=part, colLabels=["key figure", "value", "unit"], cellLoc="left",
-                         colWidths=[0.30, 0.11, 0.07], bbox=[column * 0.5, 0.0, 0.49, 1.0])
+                         colWidths=[0.30, 0.11, 0.07], bbox=Bbox.from_bounds(column * 0.5, 0.0, 0.49, 1.0))
         table.auto_set_font_size(False)
         table.set_fontsize(DATASHEET_FONT_SIZE)
         for (r, c), cell in table.get_celld().items():
