@@ -468,7 +468,6 @@ def key_figure_rows(figures: KeyFigures, tyre: Tyre) -> List[Tuple[str, float, s
         (r"relaxation length $\sigma_y$", figures.sigmay * 1e3, "mm"),
         ("effective rolling radius $R_e$", figures.re * 1e3, "mm"),
         ("loaded radius $R_l$", figures.rl * 1e3, "mm"),
-        ("unloaded radius $R_0$", tyre.params["UNLOADED_RADIUS"] * 1e3, "mm"),
         ("vertical stiffness $C_z$", figures.cz * 1e-3, "N/mm"),
         ("VERTICAL_STIFFNESS (file)", tyre.params["VERTICAL_STIFFNESS"] * 1e-3, "N/mm"),
     ]
