@@ -15,6 +15,7 @@ from importlib.metadata import PackageNotFoundError, version
 from tyrekit._core import OUTPUT_NAMES, OUTPUT_UNITS, TirError
 from tyrekit.figures import KeyFigures, key_figures
 from tyrekit.compat import MFEVAL_COLUMNS, mfeval
+from tyrekit.examples import example_tyre
 from tyrekit.result import SteadyState
 from tyrekit.tyre import (
     PARAMETERS,
@@ -47,6 +48,7 @@ __all__ = [
     "SteadyState",
     "TirError",
     "Tyre",
+    "example_tyre",
     "key_figures",
     "mfeval",
     "mirrored_on",
