@@ -55,9 +55,10 @@ def build_parser() -> argparse.ArgumentParser:
     """The argument parser of the ``tyrekit`` command."""
     parser = argparse.ArgumentParser(
         prog=PROG,
-        description="Magic Formula tyre models: evaluate a .tir property file, or summarise one.",
-        epilog="example:\n  tyrekit info examples/MagicFormula61_Parameters.tir\n"
-        "  tyrekit eval examples/MagicFormula61_Parameters.tir --input examples/points.csv --output out.csv",
+        description="Magic Formula tyre models: evaluate, summarise and plot .tir property files.",
+        epilog="examples:\n  tyrekit demo\n  tyrekit info examples/MagicFormula61_Parameters.tir\n"
+        "  tyrekit eval examples/MagicFormula61_Parameters.tir --input examples/points.csv --output out.csv\n"
+        "  tyrekit datasheet examples/MagicFormula61_Parameters.tir -o sheet.pdf",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
@@ -105,6 +106,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return int(args.run(args))
+    except BrokenPipeError:
+        # The reader of our output went away (e.g. `tyrekit info x.tir | head`): not an error of ours.
+        sys.stderr.close()
+        return 0
     except (UserError, TirError, OSError, ValueError) as e:
         print(f"{PROG}: error: {_one_line(e)}", file=sys.stderr)
         return EXIT_USER_ERROR
