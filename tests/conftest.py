@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
+from typing import Optional
 
 import pytest
 
@@ -25,3 +28,19 @@ def mf61() -> tyrekit.Tyre:
 def default_tyre() -> tyrekit.Tyre:
     """A tyre with every parameter at its table default (needs no file reader)."""
     return tyrekit.Tyre.defaults()
+
+
+def run(*args: str, cwd: Optional[Path] = None) -> subprocess.CompletedProcess:
+    """The ``tyrekit`` command line with ``args``, as a user would run it (this Python, a new process)."""
+    return subprocess.run([sys.executable, "-m", "tyrekit", *args], capture_output=True, text=True, timeout=120,
+                          cwd=cwd)
+
+
+def assert_one_line_error(result: subprocess.CompletedProcess, *fragments: str) -> None:
+    """A user mistake: exit status 2 and one line ``tyrekit: error: ...`` holding every fragment, no traceback."""
+    assert result.returncode == 2, result
+    assert "Traceback" not in result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("tyrekit: error: "), result.stderr
+    for fragment in fragments:
+        assert fragment in lines[0], lines[0]

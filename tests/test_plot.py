@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import tyrekit
-from conftest import BOOK_APP3, MF61
+from conftest import BOOK_APP3, MF61, assert_one_line_error, run
 
 plot = pytest.importorskip("tyrekit.plot")
 
@@ -238,18 +238,6 @@ def test_packaged_example_is_the_examples_file() -> None:
 
 # The commands, run as a user would.
 
-def run(*args: str, cwd: Path = None) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "tyrekit", *args], capture_output=True, text=True, timeout=120,
-                          cwd=cwd)
-
-
-def assert_one_line_error(result: subprocess.CompletedProcess, *fragments: str) -> None:
-    assert result.returncode == 2, result
-    assert "Traceback" not in result.stderr
-    lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("tyrekit: error: "), result.stderr
-    for fragment in fragments:
-        assert fragment in lines[0], lines[0]
 
 
 @pytest.mark.parametrize("command", ["datasheet", "plot", "demo"])
