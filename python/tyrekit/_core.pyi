@@ -78,5 +78,6 @@ class _Tyre:
         turn_slip: bool = ...,
         formulation: Optional[str] = ...,
         ply_conicity: Optional[str] = ...,
+        threads: Optional[int] = ...,
     ) -> npt.NDArray[np.float64]: ...
     def straight_running(self, fz: float, p: float, vx: float) -> dict[str, float]: ...

@@ -163,6 +163,7 @@ class Tyre:
         formulation: Optional[str] = None,
         ply_conicity: Optional[str] = None,
         omega: Optional[ArrayLike] = None,
+        threads: Optional[int] = None,
     ) -> SteadyState:
         """Steady-state Magic Formula 6.1.2 forces and moments (Pacejka 2012, section 4.3.2, (4.E1)-(4.E78)).
 
@@ -195,6 +196,8 @@ class Tyre:
             :meth:`straight_running`) or "effective-mirrored" (the same for the tyre mounted on the other side of
             the car than it was measured on: gamma_con changes sign; see :func:`mirrored_on`).
         omega : wheel spin rate [rad/s]; default estimated from the rolling speed V_x + kappa |V_x| = R_e omega.
+        threads : threads to evaluate on; default all cores for large batches (20 000 points a thread or more),
+            one otherwise. Every point is evaluated on its own, so the answers do not depend on it.
 
         Returns
         -------
@@ -222,6 +225,7 @@ class Tyre:
             turn_slip=turn_slip,
             formulation=formulation,
             ply_conicity=ply_conicity,
+            threads=threads,
         )
         return SteadyState.from_table(table, shape)
 
@@ -258,6 +262,7 @@ class Tyre:
         turn_slip: bool,
         formulation: Optional[str] = None,
         ply_conicity: Optional[str] = None,
+        threads: Optional[int] = None,
     ) -> npt.NDArray[np.float64]:
         """(N, 29) outputs of N points given as contiguous float64 1-D arrays (see :meth:`steady_state`)."""
         return self._core.evaluate(
@@ -276,6 +281,7 @@ class Tyre:
             turn_slip=turn_slip,
             formulation=formulation,
             ply_conicity=ply_conicity,
+            threads=threads,
         )
 
     def __repr__(self) -> str:

@@ -12,7 +12,7 @@ use pyo3::types::{PyDict, PyTuple};
 use std::path::{Path, PathBuf};
 use tyrekit_core::mf::ply_conicity::{straight_ahead, Corner, StraightRunning};
 use tyrekit_core::mf::{
-    evaluate_batch, BatchInput, CamberInput, EvalError, Formulation, Model, Options, SlipAngleInput, N_OUTPUTS,
+    evaluate_batch_parallel, BatchInput, CamberInput, EvalError, Formulation, Model, Options, SlipAngleInput, N_OUTPUTS,
     OUTPUT_NAMES, OUTPUT_UNITS,
 };
 use tyrekit_core::params::{Params, PARAMS};
@@ -26,6 +26,10 @@ pyo3::create_exception!(
     PyValueError,
     "A tyre property file that cannot be read; attributes `file`, `line` (1-based or None) and `key` (or None)."
 );
+
+/// Fewest points per thread when `evaluate` chooses the number of threads (a thread costs some 20 us to start,
+/// a point about 1 us).
+const POINTS_PER_THREAD: usize = 20_000;
 
 /// Accepted values of the `variant` option.
 const VARIANTS: &[&str] = &["mf-tyre", "book"];
@@ -281,7 +285,7 @@ impl PyTyre {
     /// (SI units, ISO-W axes); returns an (N, 29) float64 array in OUTPUT_NAMES order.
     #[pyo3(signature = (fz, kappa, alpha, gamma, phit, vx, p, omega = None, *, variant = "mf-tyre",
                         slip_angle = None, camber = None, limits = true, turn_slip = false, formulation = None,
-                        ply_conicity = None))]
+                        ply_conicity = None, threads = None))]
     #[allow(clippy::too_many_arguments)]
     fn evaluate<'py>(
         &self,
@@ -301,6 +305,7 @@ impl PyTyre {
         turn_slip: bool,
         formulation: Option<&str>,
         ply_conicity: Option<&str>,
+        threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let args = (variant, slip_angle, camber, limits, turn_slip, formulation, ply_conicity);
         let model = model_of(&self.inner, args)?;
@@ -319,10 +324,14 @@ impl PyTyre {
             omega: omega_slice,
         };
         let n = batch.fz.len();
+        let threads = threads.unwrap_or_else(|| {
+            let cores = std::thread::available_parallelism().map_or(1, |c| c.get());
+            cores.min(n / POINTS_PER_THREAD).max(1)
+        });
         let rows = py
             .detach(|| {
                 let mut rows = vec![[0.0; N_OUTPUTS]; n];
-                evaluate_batch(&model, &batch, &mut rows).map(|()| rows)
+                evaluate_batch_parallel(&model, &batch, &mut rows, threads).map(|()| rows)
             })
             .map_err(|e| eval_error(&e))?;
         let flat: Vec<f64> = rows.into_flattened();

@@ -176,36 +176,68 @@ pub struct BatchInput<'a> {
 /// Evaluate every point of `inputs` into the rows of `out` (one row of [`N_OUTPUTS`] per point, in
 /// [`super::OUTPUT_NAMES`] order). No allocation per point.
 pub fn evaluate_batch(model: &Model, inputs: &BatchInput, out: &mut [[f64; N_OUTPUTS]]) -> Result<(), EvalError> {
-    let n = out.len();
-    let check = |name: &'static str, s: &[f64]| {
-        if s.len() == n {
-            Ok(())
-        } else {
-            Err(EvalError::LengthMismatch { expected: n, name, got: s.len() })
-        }
-    };
-    check("fz", inputs.fz)?;
-    check("kappa", inputs.kappa)?;
-    check("alpha", inputs.alpha)?;
-    check("gamma", inputs.gamma)?;
-    check("phit", inputs.phit)?;
-    check("vx", inputs.vx)?;
-    check("p", inputs.p)?;
-    if let Some(w) = inputs.omega {
-        check("omega", w)?;
-    }
+    inputs.check(out.len())?;
     for (i, row) in out.iter_mut().enumerate() {
-        let input = Input {
-            fz: inputs.fz[i],
-            kappa: inputs.kappa[i],
-            alpha: inputs.alpha[i],
-            gamma: inputs.gamma[i],
-            phit: inputs.phit[i],
-            vx: inputs.vx[i],
-            p: inputs.p[i],
-            omega: inputs.omega.map(|w| w[i]),
-        };
-        *row = model.evaluate(&input).to_array();
+        *row = model.evaluate(&inputs.point(i)).to_array();
     }
     Ok(())
+}
+
+/// [`evaluate_batch`] split over `threads` threads in contiguous chunks (on the calling thread for `threads` <= 1).
+/// Every point is evaluated on its own, so the answers are those of [`evaluate_batch`] whatever the split.
+pub fn evaluate_batch_parallel(
+    model: &Model,
+    inputs: &BatchInput,
+    out: &mut [[f64; N_OUTPUTS]],
+    threads: usize,
+) -> Result<(), EvalError> {
+    if threads <= 1 {
+        return evaluate_batch(model, inputs, out);
+    }
+    inputs.check(out.len())?;
+    let chunk = out.len().div_ceil(threads).max(1);
+    std::thread::scope(|scope| {
+        for (k, rows) in out.chunks_mut(chunk).enumerate() {
+            scope.spawn(move || {
+                for (j, row) in rows.iter_mut().enumerate() {
+                    *row = model.evaluate(&inputs.point(k * chunk + j)).to_array();
+                }
+            });
+        }
+    });
+    Ok(())
+}
+
+impl BatchInput<'_> {
+    /// Every slice must have `n` points.
+    fn check(&self, n: usize) -> Result<(), EvalError> {
+        let slices = [
+            ("fz", self.fz),
+            ("kappa", self.kappa),
+            ("alpha", self.alpha),
+            ("gamma", self.gamma),
+            ("phit", self.phit),
+            ("vx", self.vx),
+            ("p", self.p),
+            ("omega", self.omega.unwrap_or(self.fz)),
+        ];
+        match slices.iter().find(|(_, s)| s.len() != n) {
+            Some(&(name, s)) => Err(EvalError::LengthMismatch { expected: n, name, got: s.len() }),
+            None => Ok(()),
+        }
+    }
+
+    /// Point `i`.
+    fn point(&self, i: usize) -> Input {
+        Input {
+            fz: self.fz[i],
+            kappa: self.kappa[i],
+            alpha: self.alpha[i],
+            gamma: self.gamma[i],
+            phit: self.phit[i],
+            vx: self.vx[i],
+            p: self.p[i],
+            omega: self.omega.map(|w| w[i]),
+        }
+    }
 }

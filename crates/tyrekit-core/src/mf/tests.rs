@@ -333,8 +333,14 @@ fn batch_gives_the_single_point_answers_and_checks_lengths() {
         assert_eq!(out[i], m.evaluate(&point(fz[i], kappa[i], alpha[i], 0.0)).to_array());
     }
     assert!(out[1].iter().all(|v| v.is_nan()));
+    for threads in [1, 2, 5] {
+        let mut split = vec![[0.0; N_OUTPUTS]; 3];
+        evaluate_batch_parallel(&m, &batch, &mut split, threads).unwrap();
+        assert!(split.iter().flatten().zip(out.iter().flatten()).all(|(a, b)| a == b || a.is_nan() && b.is_nan()));
+    }
     let short = BatchInput { fz: &fz[..2], ..batch };
-    assert!(matches!(evaluate_batch(&m, &short, &mut out), Err(EvalError::LengthMismatch { .. })));
+    assert!(matches!(evaluate_batch(&m, &short, &mut out), Err(EvalError::LengthMismatch { name: "fz", .. })));
+    assert!(matches!(evaluate_batch_parallel(&m, &short, &mut out, 2), Err(EvalError::LengthMismatch { .. })));
 }
 
 #[test]
