@@ -1,0 +1,518 @@
+"""Measured tyre data: one :class:`Dataset` of channels in ISO-W axes and SI units, and its readers.
+
+Every reader converts axes, signs and units at the edge, so the rest of :mod:`tyrekit.fit` only ever sees
+ISO-W (TYDEX W-axis, contact point: x forward, y left, z up) and SI (N, N m, m, s, rad, Pa, m/s, rad/s).
+
+Calspan TIRF / FSAE TTC files use the SAE axes (x forward, y right, z down). The SAE frame is the ISO frame
+turned 180 degrees about x, so a component along or about x keeps its sign and one along or about y or z
+flips:
+
+========  =============  ======================================================================
+TTC       ISO-W          reasoning
+========  =============  ======================================================================
+FX        fx = +FX       along x: kept (> 0 driving in both)
+FY        fy = -FY       along y: flipped
+FZ        fz = -FZ       along z: flipped (SAE FZ < 0 under load, ISO normal load > 0)
+MX        mx = +MX       about x: kept
+MZ        mz = -MZ       about z: flipped
+SA        alpha = -SA    a rotation about z: flipped (the force still opposes the lateral sliding)
+IA        gamma = +IA    a rotation about x: kept. SAE IA > 0 leans the wheel top to the right
+                         (+y_SAE); ISO gamma > 0 is a positive rotation about +x, which also takes
+                         the top (+z_ISO) towards -y_ISO, i.e. to the right. Camber thrust points
+                         to the side the top leans to: right, so FY_SAE > 0 and fy < 0.
+SR, SL    kappa = +SR    (Omega R / V) - 1 in both: > 0 driving
+========  =============  ======================================================================
+
+TYDEX W-axis channels are already ISO-W; only their units and conversion factors are applied.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+import re
+from dataclasses import dataclass, field
+from typing import Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+Array = npt.NDArray[np.float64]
+PathLike = Union[str, "os.PathLike[str]"]
+
+
+class DataError(ValueError):
+    """A measurement file that cannot be read or converted; the message names the file (and line)."""
+
+
+CHANNELS: Dict[str, Tuple[str, str]] = {
+    "t": ("s", "time"),
+    "vx": ("m/s", "forward speed of the wheel centre (road speed)"),
+    "omega": ("rad/s", "wheel spin rate"),
+    "fz": ("N", "normal load, > 0 pressing the tyre on the road"),
+    "kappa": ("-", "longitudinal slip, > 0 driving"),
+    "alpha": ("rad", "slip angle (ISO-W)"),
+    "gamma": ("rad", "inclination angle (ISO-W: > 0 wheel top leaning to -y, the right)"),
+    "p": ("Pa", "inflation pressure (gauge)"),
+    "fx": ("N", "longitudinal force, > 0 driving"),
+    "fy": ("N", "lateral force (ISO-W, > 0 to the left)"),
+    "mx": ("N m", "overturning moment"),
+    "my": ("N m", "rolling resistance moment (< 0 rolling forward)"),
+    "mz": ("N m", "aligning torque (ISO-W, about +z up)"),
+    "rl": ("m", "loaded radius"),
+    "re": ("m", "effective rolling radius"),
+    "t_amb": ("degC", "ambient temperature"),
+    "t_road": ("degC", "road surface temperature"),
+    "t_inner": ("degC", "tyre surface temperature, inner"),
+    "t_centre": ("degC", "tyre surface temperature, centre"),
+    "t_outer": ("degC", "tyre surface temperature, outer"),
+}
+"""Channels a :class:`Dataset` may hold: name -> (SI unit, meaning). ISO-W axes."""
+
+KIND_OF_CHANNEL: Dict[str, str] = {
+    "t": "time", "vx": "speed", "omega": "spin", "fz": "force", "kappa": "ratio", "alpha": "angle",
+    "gamma": "angle", "p": "pressure", "fx": "force", "fy": "force", "mx": "moment", "my": "moment",
+    "mz": "moment", "rl": "length", "re": "length", "t_amb": "temperature", "t_road": "temperature",
+    "t_inner": "temperature", "t_centre": "temperature", "t_outer": "temperature",
+}
+
+LB = 4.4482216152605
+"""One pound-force [N]."""
+INCH = 0.0254
+"""One inch [m]."""
+
+UNIT_FACTORS: Dict[str, Dict[str, float]] = {
+    "time": {"s": 1.0, "sec": 1.0, "ms": 1e-3, "min": 60.0},
+    "speed": {"m/s": 1.0, "kph": 1 / 3.6, "km/h": 1 / 3.6, "kmh": 1 / 3.6, "mph": 0.44704},
+    "spin": {"rad/s": 1.0, "rpm": 2 * math.pi / 60, "1/min": 2 * math.pi / 60, "deg/s": math.pi / 180},
+    "force": {"n": 1.0, "kn": 1e3, "lb": LB, "lbf": LB, "lbs": LB},
+    "moment": {"nm": 1.0, "n*m": 1.0, "n-m": 1.0, "n m": 1.0, "n.m": 1.0, "knm": 1e3, "ft-lb": LB * 0.3048,
+               "ft*lb": LB * 0.3048, "lb-ft": LB * 0.3048, "ft-lbf": LB * 0.3048, "lbf-ft": LB * 0.3048,
+               "in-lb": LB * INCH, "lb-in": LB * INCH},
+    "ratio": {"-": 1.0, "": 1.0, "none": 1.0, "1": 1.0, "sr": 1.0, "%": 0.01},
+    "angle": {"rad": 1.0, "deg": math.pi / 180, "degree": math.pi / 180, "degrees": math.pi / 180},
+    "pressure": {"pa": 1.0, "kpa": 1e3, "bar": 1e5, "mbar": 1e2, "psi": 6894.757293168361, "mpa": 1e6},
+    "length": {"m": 1.0, "cm": 1e-2, "mm": 1e-3, "in": INCH, "inch": INCH, "ft": 0.3048},
+}
+"""Multiplicative factors to SI per quantity kind, by lower-case unit name (spaces stripped except "n m")."""
+
+TEMPERATURE_UNITS = ("degc", "c", "deg c", "°c", "degf", "f", "deg f", "°f", "k")
+
+
+def to_si(values: Array, unit: str, kind: str, where: str) -> Array:
+    """``values`` given in ``unit`` converted to the SI unit of ``kind``; DataError naming ``where`` otherwise."""
+    key = unit.strip().lower()
+    if kind == "temperature":
+        if key in ("degf", "f", "deg f", "°f"):
+            return (values - 32.0) * (5.0 / 9.0)
+        if key == "k":
+            return values - 273.15
+        if key in TEMPERATURE_UNITS:
+            return values
+        raise DataError(f"{where}: unit {unit!r} is not a known temperature unit (degC, degF, K)")
+    factors = UNIT_FACTORS[kind]
+    factor = factors.get(key, factors.get(key.replace(" ", "")))
+    if factor is None:
+        known = ", ".join(k for k in factors if k)
+        raise DataError(f"{where}: unit {unit!r} is not a known {kind} unit; known: {known}")
+    return values * factor
+
+
+@dataclass(eq=False)
+class Dataset:
+    """Measured channels, one float64 array each, all of one length; ISO-W axes, SI units (see :data:`CHANNELS`).
+
+    Channels beyond :data:`CHANNELS` may be added by conditioning (``fz_nom``, ``gamma_nom``, ... and ``block``).
+    """
+
+    channels: Dict[str, Array]
+    """Channel name -> values."""
+    source: str = ""
+    """Where the data came from (file names, joined by ", ")."""
+    notes: Tuple[str, ...] = field(default_factory=tuple)
+    """What readers and conditioning did or assumed, one sentence each."""
+
+    def __post_init__(self) -> None:
+        lengths = {len(v) for v in self.channels.values()}
+        if len(lengths) > 1:
+            raise DataError(f"{self.source or 'dataset'}: channels of different lengths {sorted(lengths)}")
+        self.channels = {k: np.asarray(v, dtype=np.float64) for k, v in self.channels.items()}
+
+    def __len__(self) -> int:
+        return len(next(iter(self.channels.values()))) if self.channels else 0
+
+    def __getitem__(self, name: str) -> Array:
+        try:
+            return self.channels[name]
+        except KeyError:
+            raise KeyError(f"{self.source or 'dataset'} has no channel {name!r}; it has {', '.join(self.channels)}")
+
+    def __contains__(self, name: object) -> bool:
+        return name in self.channels
+
+    @property
+    def names(self) -> Tuple[str, ...]:
+        """Channel names, in insertion order."""
+        return tuple(self.channels)
+
+    def get(self, name: str, default: float) -> Array:
+        """The channel ``name``, or an array filled with ``default`` if the dataset lacks it."""
+        return self.channels[name] if name in self.channels else np.full(len(self), float(default))
+
+    def select(self, mask: npt.ArrayLike) -> Dataset:
+        """A new dataset with the samples where ``mask`` (boolean array or index array) selects."""
+        return Dataset({k: v[mask] for k, v in self.channels.items()}, self.source, self.notes)
+
+    def with_channels(self, channels: Mapping[str, npt.ArrayLike], note: Optional[str] = None) -> Dataset:
+        """A new dataset with ``channels`` added or replaced (and ``note`` appended to the notes)."""
+        merged = dict(self.channels)
+        merged.update({k: np.asarray(v, dtype=np.float64) for k, v in channels.items()})
+        return Dataset(merged, self.source, self.notes + ((note,) if note else ()))
+
+    def with_note(self, note: str) -> Dataset:
+        """The same samples with ``note`` appended."""
+        return Dataset(self.channels, self.source, self.notes + (note,))
+
+    @classmethod
+    def concat(cls, datasets: Sequence[Dataset]) -> Dataset:
+        """The samples of every dataset, one after the other, with the channels all of them have.
+
+        Time ``t`` is made continuous (each dataset's time offset to follow the previous one), so
+        time windows of conditioning keep working on the joined data.
+        """
+        if not datasets:
+            raise DataError("no datasets to join")
+        common = [k for k in datasets[0].names if all(k in d for d in datasets)]
+        parts: Dict[str, List[Array]] = {k: [] for k in common}
+        offset = 0.0
+        for d in datasets:
+            for k in common:
+                values = d[k]
+                if k == "t" and len(values):
+                    values = values - values[0] + offset
+                parts[k].append(values)
+            if "t" in common and len(d):
+                offset = parts["t"][-1][-1] + 1.0
+        notes: Tuple[str, ...] = ()
+        for d in datasets:
+            notes += d.notes
+        dropped = sorted({k for d in datasets for k in d.names} - set(common))
+        if dropped:
+            notes += (f"channels not in every file were left out: {', '.join(dropped)}",)
+        return cls({k: np.concatenate(v) for k, v in parts.items()}, ", ".join(d.source for d in datasets), notes)
+
+
+# --- Calspan TIRF / FSAE TTC --------------------------------------------------------------------------------
+
+TTC_CHANNELS: Dict[str, Tuple[str, float]] = {
+    "ET": ("t", 1.0),
+    "V": ("vx", 1.0),
+    "N": ("omega", 1.0),
+    "SA": ("alpha", -1.0),
+    "IA": ("gamma", 1.0),
+    "RL": ("rl", 1.0),
+    "RE": ("re", 1.0),
+    "P": ("p", 1.0),
+    "FX": ("fx", 1.0),
+    "FY": ("fy", -1.0),
+    "FZ": ("fz", -1.0),
+    "MX": ("mx", 1.0),
+    "MZ": ("mz", -1.0),
+    "SR": ("kappa", 1.0),
+    "AMBTMP": ("t_amb", 1.0),
+    "RST": ("t_road", 1.0),
+    "TSTI": ("t_inner", 1.0),
+    "TSTC": ("t_centre", 1.0),
+    "TSTO": ("t_outer", 1.0),
+}
+"""TTC channel -> (Dataset channel, sign from SAE to ISO-W); the reasoning is in the module docstring."""
+
+TTC_SI_UNITS: Dict[str, str] = {
+    "ET": "s", "V": "kph", "N": "rpm", "SA": "deg", "IA": "deg", "RL": "cm", "RE": "cm", "P": "kPa",
+    "FX": "N", "FY": "N", "FZ": "N", "MX": "N-m", "MZ": "N-m", "SR": "-", "SL": "-", "AMBTMP": "degC",
+    "RST": "degC", "TSTI": "degC", "TSTC": "degC", "TSTO": "degC",
+}
+"""Units of the metric TTC release, used only for a .mat file without a ``channel`` unit table."""
+
+
+def _from_ttc(
+    source: str, columns: Mapping[str, Array], units: Mapping[str, str], slip: str, notes: Tuple[str, ...]
+) -> Dataset:
+    """A Dataset from TTC channels (SAE axes) with their units; ``slip`` is the TTC channel read as kappa."""
+    if slip not in columns:
+        alternatives = [k for k in ("SR", "SL") if k in columns]
+        if not alternatives:
+            raise DataError(f"{source}: no slip ratio channel (SR or SL)")
+        notes += (f"slip channel {slip} absent, kappa read from {alternatives[0]}",)
+        slip = alternatives[0]
+    mapping = dict(TTC_CHANNELS)
+    mapping.pop("SR")
+    mapping[slip] = ("kappa", 1.0)
+    out: Dict[str, Array] = {}
+    for name, (channel, sign) in mapping.items():
+        if name not in columns:
+            continue
+        unit = units.get(name, "")
+        out[channel] = sign * to_si(np.asarray(columns[name], dtype=np.float64), unit,
+                                    KIND_OF_CHANNEL[channel], f"{source}: channel {name}")
+    for required in ("FZ", "SA"):
+        if required not in columns:
+            raise DataError(f"{source}: no {required} channel; found {', '.join(columns)}")
+    return Dataset(out, source, notes + (f"{source}: TTC SAE axes converted to ISO-W, kappa from {slip}",))
+
+
+def read_ttc_dat(path: PathLike, *, slip: str = "SR") -> Dataset:
+    """Read a Calspan TTC ASCII run file (.dat): a title line, a line of channel names, a line of units, rows.
+
+    Names and units are tab-separated (whitespace also accepted). Units are read from the units line and
+    converted to SI (kph, mph, kPa, psi, deg, cm, in, N, lb, N-m, ft-lb are known); SAE axes are converted to
+    ISO-W as the module docstring explains. ``slip`` is the TTC channel read as kappa ("SR" or "SL").
+    """
+    name = os.fspath(path)
+    with open(name, newline="") as f:
+        head = [f.readline() for _ in range(6)]
+    names_line = next((i for i, line in enumerate(head) if _looks_like_ttc_names(line)), None)
+    if names_line is None:
+        raise DataError(f"{name}: no line of TTC channel names (ET, SA, FZ, ...) in the first lines")
+    names = _split_fields(head[names_line])
+    unit_fields = _split_fields(head[names_line + 1], len(names))
+    if len(unit_fields) != len(names):
+        raise DataError(f"{name}:{names_line + 2}: {len(unit_fields)} units for {len(names)} channels")
+    try:
+        table = np.loadtxt(name, skiprows=names_line + 2, ndmin=2)
+    except ValueError as e:
+        raise DataError(f"{name}: numeric rows expected after the units line: {e}") from None
+    if table.shape[1] != len(names):
+        raise DataError(f"{name}:{names_line + 3}: {table.shape[1]} columns for {len(names)} channel names")
+    columns = {n: table[:, j] for j, n in enumerate(names)}
+    units = dict(zip(names, unit_fields))
+    title = head[names_line - 1].strip() if names_line else ""
+    notes = (f"{name}: {title}",) if title else ()
+    return _from_ttc(name, columns, units, slip, notes)
+
+
+def _looks_like_ttc_names(line: str) -> bool:
+    tokens = set(_split_fields(line))
+    return len(tokens & {"ET", "SA", "FZ", "FY", "FX", "IA"}) >= 3
+
+
+def _split_fields(line: str, expected: Optional[int] = None) -> List[str]:
+    """Tab-separated fields of a header line; whitespace-separated if tabs do not give ``expected`` fields."""
+    stripped = line.rstrip("\r\n")
+    fields_ = [f.strip() for f in stripped.split("\t")]
+    while fields_ and fields_[-1] == "":
+        fields_.pop()
+    if expected is not None and len(fields_) != expected:
+        fields_ = stripped.split()
+    elif expected is None and len(fields_) <= 1:
+        fields_ = stripped.split()
+    return fields_
+
+
+def read_ttc_mat(path: PathLike, *, slip: str = "SR") -> Dataset:
+    """Read a Calspan TTC run file in MAT v5 format (.mat): one variable per channel plus metadata.
+
+    Units come from the ``channel`` struct (fields ``name`` and ``units``) when present; without it the
+    metric TTC units (:data:`TTC_SI_UNITS`) are assumed and a note says so. ``tireid``, ``testid`` and
+    ``source`` go into the notes. Needs scipy.
+    """
+    from scipy.io import loadmat
+
+    name = os.fspath(path)
+    try:
+        raw = loadmat(name, squeeze_me=True, struct_as_record=False)
+    except (ValueError, NotImplementedError, TypeError) as e:
+        raise DataError(f"{name}: not a readable MAT v5 file: {e}") from None
+    columns = {k: np.atleast_1d(np.asarray(v, dtype=np.float64)) for k, v in raw.items()
+               if (k in TTC_CHANNELS or k == "SL") and _is_numeric(v)}
+    notes: Tuple[str, ...] = tuple(f"{name}: {key} {_text(raw[key])}" for key in ("tireid", "testid", "source")
+                                   if key in raw)
+    units = _mat_units(raw.get("channel"))
+    if not units:
+        units = dict(TTC_SI_UNITS)
+        notes += (f"{name}: no channel unit table; metric TTC units assumed (kph, kPa, deg, cm, N, N-m)",)
+    return _from_ttc(name, columns, units, slip, notes)
+
+
+def _is_numeric(value: object) -> bool:
+    return isinstance(value, np.ndarray) and value.dtype.kind in "fiu" or isinstance(value, (int, float))
+
+
+def _text(value: object) -> str:
+    if isinstance(value, np.ndarray):
+        return " ".join(str(v) for v in value.ravel())
+    return str(value)
+
+
+def _mat_units(channel: object) -> Dict[str, str]:
+    """``{name: unit}`` from a TTC ``channel`` struct: one struct with name/units lists, or a struct array."""
+    if channel is None:
+        return {}
+    items = channel.ravel().tolist() if isinstance(channel, np.ndarray) else [channel]
+    units: Dict[str, str] = {}
+    for item in items:
+        names = np.atleast_1d(np.asarray(getattr(item, "name", [])))
+        unit_list = np.atleast_1d(np.asarray(getattr(item, "units", [])))
+        units.update({str(n).strip(): str(u).strip() for n, u in zip(names.tolist(), unit_list.tolist())})
+    return units
+
+
+# --- TYDEX 1.3 ----------------------------------------------------------------------------------------------
+
+TYDEX_CHANNELS: Dict[str, str] = {
+    "RUNTIME": "t", "MEASTIME": "t", "TRAVVEL": "vx", "LONGVEL": "vx", "ROTSPEED": "omega", "ROTSPEED_": "omega",
+    "SLIPANGL": "alpha", "INCLANGL": "gamma", "LONGSLIP": "kappa", "INFLPRES": "p",
+    "FXW": "fx", "FYW": "fy", "FZW": "fz", "MXW": "mx", "MYW": "my", "MZW": "mz",
+    "RADLOAD": "rl", "RADEFF": "re",
+}
+"""TYDEX 1.3 channel (W-axis, ISO-like) -> Dataset channel. Other channels are listed in a note and skipped."""
+
+TYDEX_SECTION = re.compile(r"^\*\*(\w+)")
+
+
+def read_tydex(path: PathLike) -> Dataset:
+    """Read a TYDEX 1.3 measurement file (.tdx).
+
+    **MEASURCHANNELS lines give name, description, unit and conversion factor (the file's number times the
+    factor is the value in that unit); **MEASURDATA rows hold one number per channel. W-axis channels
+    (FXW, FYW, FZW, MXW, MYW, MZW, SLIPANGL, INCLANGL, LONGSLIP, ...) are ISO-W already; their units are
+    converted to SI and a unit tyrekit does not know is refused with the channel named. A channel such as
+    INFLPRES missing from the data but given under **CONSTANTS is filled with that constant.
+    """
+    name = os.fspath(path)
+    sections: Dict[str, List[Tuple[int, str]]] = {}
+    current = ""
+    with open(name, newline="") as f:
+        for number, line in enumerate(f, start=1):
+            text = line.rstrip("\r\n")
+            match = TYDEX_SECTION.match(text)
+            if match:
+                current = match.group(1).upper()
+                sections.setdefault(current, [])
+            elif current and text.strip() and not text.lstrip().startswith("!"):
+                sections[current].append((number, text))
+    for required in ("MEASURCHANNELS", "MEASURDATA"):
+        if required not in sections:
+            raise DataError(f"{name}: no **{required} section (is this a TYDEX file?)")
+    channel_rows = [_tydex_channel(name, number, text) for number, text in sections["MEASURCHANNELS"]]
+    rows = []
+    for number, text in sections["MEASURDATA"]:
+        try:
+            values = [float(v) for v in text.split()]
+        except ValueError:
+            raise DataError(f"{name}:{number}: **MEASURDATA row is not all numbers") from None
+        if len(values) != len(channel_rows):
+            raise DataError(f"{name}:{number}: {len(values)} values for {len(channel_rows)} channels")
+        rows.append(values)
+    table = np.array(rows, dtype=np.float64).reshape(len(rows), len(channel_rows))
+    out: Dict[str, Array] = {}
+    skipped = []
+    for j, (key, unit, factor, number) in enumerate(channel_rows):
+        channel = TYDEX_CHANNELS.get(key)
+        if channel is None:
+            skipped.append(key)
+            continue
+        out[channel] = to_si(table[:, j] * factor, unit, KIND_OF_CHANNEL[channel], f"{name}:{number}: {key}")
+    for key, unit, value, number in (_tydex_channel(name, n, t) for n, t in sections.get("CONSTANTS", [])):
+        channel = TYDEX_CHANNELS.get(key)
+        if channel is not None and channel not in out and math.isfinite(value):
+            out[channel] = to_si(np.full(len(table), value), unit, KIND_OF_CHANNEL[channel],
+                                 f"{name}:{number}: {key}")
+    if "fz" not in out:
+        raise DataError(f"{name}: no FZW channel (W-axis normal force)")
+    notes = (f"{name}: TYDEX W-axis channels, ISO-W already",)
+    if skipped:
+        notes += (f"{name}: channels not used: {', '.join(skipped)}",)
+    return Dataset(out, name, notes)
+
+
+def _tydex_channel(path: str, number: int, text: str) -> Tuple[str, str, float, int]:
+    """(name, unit, factor-or-value, line) of a TYDEX header line ``NAME description unit value``.
+
+    The unit is the field before the last; a line whose description ends without a unit has none ("-").
+    A non-numeric last field (a text constant) gives NaN.
+    """
+    fields_ = text.split()
+    key = fields_[0].upper()
+    try:
+        value = float(fields_[-1]) if len(fields_) > 1 else float("nan")
+    except ValueError:
+        return key, "-", float("nan"), number
+    unit = fields_[-2] if len(fields_) > 2 else "-"
+    if TYDEX_CHANNELS.get(key) == "kappa" and not _is_unit_of(unit, "ratio"):
+        unit = "-"
+    return key, unit, value, number
+
+
+def _is_unit_of(unit: str, kind: str) -> bool:
+    key = unit.strip().lower()
+    return key in UNIT_FACTORS[kind] or key.replace(" ", "") in UNIT_FACTORS[kind]
+
+
+# --- CSV ------------------------------------------------------------------------------------------------------
+
+ColumnMap = Mapping[str, Union[str, Tuple[str, float]]]
+"""Dataset channel -> CSV column, or (CSV column, factor): the SI value is factor x the file's value."""
+
+
+def read_csv(path: PathLike, column_map: Optional[ColumnMap] = None, *, delimiter: str = ",") -> Dataset:
+    """Read measurements from a CSV file with a header line.
+
+    ``column_map`` maps Dataset channels (:data:`CHANNELS`) to CSV columns, each optionally with a factor to
+    SI and ISO-W (a negative factor flips a sign; e.g. ``{"fz": ("FZ", -1.0), "alpha": ("SA", -math.pi/180)}``
+    for SAE-axis data in N and degrees). Without a map, columns named like Dataset channels (any case) are
+    read as ISO-W SI values.
+    """
+    name = os.fspath(path)
+    with open(name, newline="") as f:
+        reader = csv.reader(f, delimiter=delimiter)
+        header = next(reader, None)
+        if header is None:
+            raise DataError(f"{name}: empty file; expected a header line")
+        header = [h.strip() for h in header]
+        rows = []
+        for row in reader:
+            if not any(cell.strip() for cell in row):
+                continue
+            if len(row) != len(header):
+                raise DataError(f"{name}:{reader.line_num}: {len(row)} fields, the header names {len(header)}")
+            try:
+                rows.append([float(cell) if cell.strip() else float("nan") for cell in row])
+            except ValueError:
+                raise DataError(f"{name}:{reader.line_num}: a field is not a number") from None
+    table = np.array(rows, dtype=np.float64).reshape(len(rows), len(header))
+    lower = {h.lower(): j for j, h in enumerate(header)}
+    if column_map is None:
+        column_map = {h.lower(): h for h in header if h.lower() in CHANNELS}
+    out: Dict[str, Array] = {}
+    for channel, spec in column_map.items():
+        if channel not in CHANNELS:
+            raise DataError(f"{name}: column map names unknown channel {channel!r}; known: {', '.join(CHANNELS)}")
+        column, factor = (spec, 1.0) if isinstance(spec, str) else spec
+        j = lower.get(column.strip().lower())
+        if j is None:
+            raise DataError(f"{name}:1: no column {column!r} (for channel {channel}); header: {', '.join(header)}")
+        out[channel] = table[:, j] * float(factor)
+    if "fz" not in out:
+        raise DataError(f"{name}: no normal load: map a column to channel 'fz' (ISO-W, > 0 loaded)")
+    return Dataset(out, name, (f"{name}: CSV columns {', '.join(f'{k}<-{v}' for k, v in column_map.items())}",))
+
+
+READERS = {".mat": read_ttc_mat, ".dat": read_ttc_dat, ".tdx": read_tydex, ".csv": read_csv}
+"""Reader per file suffix (lower case), used by :func:`read_measurements`."""
+
+
+def read_measurements(path: PathLike) -> Dataset:
+    """Read a measurement file with the reader its suffix names: .mat and .dat (Calspan TTC), .tdx (TYDEX),
+    .csv (columns named like Dataset channels, ISO-W SI)."""
+    suffix = os.path.splitext(os.fspath(path))[1].lower()
+    reader = READERS.get(suffix)
+    if reader is None:
+        raise DataError(f"{os.fspath(path)}: unknown measurement file type {suffix!r}; known: {', '.join(READERS)}")
+    return reader(path)
+
+
+def read_many(paths: Iterable[PathLike]) -> Dataset:
+    """Read every file with :func:`read_measurements` and join them with :meth:`Dataset.concat`."""
+    return Dataset.concat([read_measurements(p) for p in paths])
