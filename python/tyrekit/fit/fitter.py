@@ -1,0 +1,395 @@
+"""The staged least-squares fitter over the compiled Magic Formula evaluator.
+
+Each stage (see :mod:`tyrekit.fit.stages`) fits its parameter group to one measured channel with the groups of
+earlier stages fixed, by ``scipy.optimize.least_squares`` (trust-region reflective, bounds). The model is
+evaluated in the MF-Tyre variant with limits off (the inputs are measurements; clipping would flatten the
+gradients) at the measured F_z, kappa, alpha, gamma, V_x and p of every sample of the stage, in one call of
+the core per residual evaluation; the Jacobian is by forward differences, one call per free parameter.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from dataclasses import dataclass, field
+from typing import Callable, Dict, List, Mapping, Optional, Sequence, Tuple
+
+import numpy as np
+
+from tyrekit import _core
+from tyrekit.fit.condition import condition_groups
+from tyrekit.fit.data import Array, Dataset
+from tyrekit.fit.report import FitReport, stage_metrics
+from tyrekit.fit.stages import BOUNDS, CONSTRAINTS, NEEDS, STAGE_NAMES, STAGES, Levels, Stage
+from tyrekit.fit.start import generic_start, seeds_for, set_ranges
+from tyrekit.tyre import PARAMETERS, PathLike, Tyre, parse_tir, read_tir
+
+
+class FitError(ValueError):
+    """A fit that cannot be set up as asked (unknown stage or parameter, no usable data, bad bounds)."""
+
+
+LOSSES = ("linear", "soft_l1", "huber", "cauchy", "arctan")
+"""Loss functions of ``scipy.optimize.least_squares`` accepted by :func:`fit`."""
+MIN_SAMPLES = 50
+"""A stage with fewer samples than this is skipped."""
+PENALTY_WEIGHT = 30.0
+"""Weight of a constraint violation, per unit violation, relative to one sample's scaled residual x sqrt(n)."""
+DIFF_STEP = 1e-6
+"""Relative forward-difference step of the Jacobian (absolute below |x| = 0.1)."""
+OUTPUT_INDEX = {name: i for i, name in enumerate(_core.OUTPUT_NAMES)}
+
+
+@dataclass(frozen=True)
+class Progress:
+    """What the fitter reports to a ``progress`` callback: a stage starting, iterating or done."""
+
+    stage: str
+    """Stage name ("fx0", ...)."""
+    event: str
+    """"start", "iteration" or "done"."""
+    iteration: int
+    """Iterations (Jacobian evaluations) so far."""
+    nfev: int
+    """Model evaluations so far in this stage (residuals and Jacobian columns)."""
+    cost: float
+    """Half the sum of squared scaled residuals at the current point."""
+    message: str = ""
+    """For "start": what is fitted on how many samples; for "done": the optimiser's status."""
+
+
+ProgressCallback = Callable[[Progress], None]
+
+
+@dataclass(frozen=True)
+class StageOutcome:
+    """What one stage did."""
+
+    stage: str
+    title: str
+    fitted: Tuple[str, ...]
+    """Parameters fitted."""
+    kept: Tuple[Tuple[str, str], ...]
+    """(parameter, reason) of the stage's parameters left at their start values."""
+    samples: int
+    """Samples of the stage's domain."""
+    used: int
+    """Samples in the least-squares problem (a subset when the domain has more than ``max_samples``)."""
+    iterations: int
+    nfev: int
+    cost_start: float
+    cost_end: float
+    seconds: float
+    skipped: str = ""
+    """Why the stage did not run ("" if it ran)."""
+    message: str = ""
+    """The optimiser's status message."""
+
+
+@dataclass
+class FitResult:
+    """The fitted tyre, the quality report and what each stage did."""
+
+    tyre: Tyre
+    report: FitReport
+    stages: Tuple[StageOutcome, ...]
+    data: Dataset
+    """The samples fitted."""
+    alpha_pure: float
+    """|alpha| up to which samples counted as pure longitudinal slip [rad]."""
+    kappa_pure: float
+    """|kappa| up to which samples counted as pure side slip [-]."""
+    notes: Tuple[str, ...] = field(default_factory=tuple)
+
+    def write_tir(self, path: PathLike) -> float:
+        """Write the fitted tyre to ``path``, read it back and return the largest difference of F_x, F_y, M_z
+        between the written and the in-memory tyre over the fitted samples [N or N m] (0 for a faithful file)."""
+        self.tyre.write_tir(path)
+        again = read_tir(path)
+        return float(max(np.nanmax(np.abs(a - b)) if a.size else 0.0
+                         for a, b in zip(_outputs(self.tyre, self.data, ("fx", "fy", "mz")),
+                                         _outputs(again, self.data, ("fx", "fy", "mz")))))
+
+
+class _Inputs:
+    """The model inputs of a set of samples, as contiguous float64 arrays, and their evaluation."""
+
+    def __init__(self, data: Dataset, fnomin_tyre: Tyre) -> None:
+        params = fnomin_tyre.params
+        n = len(data)
+        self.columns = [np.ascontiguousarray(c, dtype=np.float64) for c in (
+            data["fz"], data.get("kappa", 0.0), data.get("alpha", 0.0), data.get("gamma", 0.0), np.zeros(n),
+            data.get("vx", params["LONGVL"]), data.get("p", params["INFLPRES"]))]
+
+    def evaluate(self, tyre: Tyre) -> Array:
+        """(n, 29) outputs, MF-Tyre variant, limits off."""
+        return tyre._evaluate(*self.columns, omega=None, variant="mf-tyre", slip_angle=None, camber=None,
+                              limits=False, turn_slip=False)
+
+
+def _outputs(tyre: Tyre, data: Dataset, channels: Sequence[str]) -> List[Array]:
+    table = _Inputs(data, tyre).evaluate(tyre)
+    return [table[:, OUTPUT_INDEX[c]] for c in channels]
+
+
+def domain_mask(data: Dataset, domain: str, alpha_pure: float, kappa_pure: float) -> Array:
+    """Samples of a stage domain: "pure_long" |alpha| <= alpha_pure, "pure_lat" |kappa| <= kappa_pure,
+    "combined" |kappa| > kappa_pure (the longitudinal sweeps, at every slip angle: those at alpha ~ 0 pin the
+    kappa-induced side force S_Vykappa where the cornering data cannot), "all" every sample."""
+    alpha = np.abs(data.get("alpha", 0.0))
+    kappa = np.abs(data.get("kappa", 0.0))
+    masks = {"pure_long": alpha <= alpha_pure, "pure_lat": kappa <= kappa_pure,
+             "combined": kappa > kappa_pure, "all": np.ones(len(data), dtype=bool)}
+    return masks[domain]
+
+
+def levels_of(data: Dataset, fnomin: float) -> Levels:
+    """The load, camber, pressure and speed steps present in ``data``."""
+    def steps(channel: str) -> Array:
+        keys, _ = condition_groups(data, (channel,))
+        return keys[np.isfinite(keys[:, 0]), 0]
+    return Levels(dfz=(steps("fz") - fnomin) / fnomin, gamma=steps("gamma"), pressure=len(steps("p")),
+                  speed=len(steps("vx")))
+
+
+def fit(
+    dataset: Dataset,
+    start: Optional[Tyre] = None,
+    stages: Sequence[str] = STAGE_NAMES,
+    fixed: Sequence[str] = (),
+    bounds: Optional[Mapping[str, Tuple[float, float]]] = None,
+    loss: str = "linear",
+    progress: Optional[ProgressCallback] = None,
+    *,
+    f_scale: float = 0.02,
+    max_samples: int = 15000,
+    max_iterations: int = 150,
+    alpha_pure: float = math.radians(1.0),
+    kappa_pure: float = 0.02,
+) -> FitResult:
+    """Fit Magic Formula parameters to measured data, stage by stage.
+
+    Parameters
+    ----------
+    dataset : measured (preferably conditioned) samples, ISO-W, SI; needs ``fz`` and the channels of the stages.
+    start : starting tyre; its values are the start of every fitted parameter and the value of every other
+        one (FNOMIN, R0, ...). Default: :func:`tyrekit.fit.start.generic_start` of the data, with each stage's
+        seeds read from the curves (peak, slope, asymptote per load step).
+    stages : names of the stages to run (:data:`tyrekit.fit.stages.STAGE_NAMES`); run in the fixed order.
+    fixed : .tir keys never fitted.
+    bounds : (low, high) per .tir key, replacing :data:`tyrekit.fit.stages.BOUNDS` for those keys.
+    loss : ``least_squares`` loss: "linear" (least squares) or a robust one ("soft_l1", "huber", ...).
+    progress : called with a :class:`Progress` when a stage starts, at each iteration and when it is done.
+    f_scale : residual scale of a robust loss, as a fraction of the channel's peak [-].
+    max_samples : largest number of samples a stage fits (an even subset of its domain when it has more).
+    max_iterations : most residual evaluations of the optimiser per pass (each stage first fits the parameters
+        that need no load, camber or pressure steps, then all of its free parameters).
+    alpha_pure : |alpha| up to which a sample counts as pure longitudinal slip [rad].
+    kappa_pure : |kappa| up to which a sample counts as pure side slip [-].
+
+    Returns
+    -------
+    FitResult with the fitted ``tyre``, the quality ``report`` and one :class:`StageOutcome` per stage.
+
+    Raises
+    ------
+    FitError for an unknown stage, loss or parameter, bounds with low >= high, or data without ``fz``.
+    """
+    from scipy.optimize import least_squares
+
+    wanted = _check(stages, fixed, bounds, loss, dataset)
+    all_bounds = dict(BOUNDS)
+    all_bounds.update({k.upper(): (float(lo), float(hi)) for k, (lo, hi) in (bounds or {}).items()})
+    fixed_set = {k.upper() for k in fixed}
+    notes: List[str] = []
+    if start is None:
+        tyre, start_notes = generic_start(dataset)
+        notes += [f"start: {n}" for n in start_notes]
+    else:
+        tyre = parse_tir(start.to_tir_string(), "start")
+        set_ranges(tyre, dataset)
+    outcomes: List[StageOutcome] = []
+    for st in STAGES:
+        if st.name not in wanted:
+            continue
+        outcomes.append(_run_stage(least_squares, st, tyre, dataset, start is None, fixed_set, all_bounds, loss,
+                                   progress, f_scale, max_samples, max_iterations, alpha_pure, kappa_pure))
+    metrics = tuple(m for st in STAGES if st.name in wanted
+                    for m in stage_metrics(st, dataset, domain_mask(dataset, st.domain, alpha_pure, kappa_pure),
+                                           lambda d, c: _outputs(tyre, d, (c,))[0]))
+    report = FitReport(metrics=metrics, stages=tuple(outcomes), notes=tuple(notes) + dataset.notes)
+    return FitResult(tyre=tyre, report=report, stages=tuple(outcomes), data=dataset, alpha_pure=alpha_pure,
+                     kappa_pure=kappa_pure, notes=tuple(notes))
+
+
+def _check(stages: Sequence[str], fixed: Sequence[str], bounds: Optional[Mapping[str, Tuple[float, float]]],
+           loss: str, dataset: Dataset) -> Tuple[str, ...]:
+    known = {row.name for row in PARAMETERS}
+    for name in stages:
+        if name not in STAGE_NAMES:
+            raise FitError(f"unknown stage {name!r}; stages: {', '.join(STAGE_NAMES)}")
+    for key in list(fixed) + list(bounds or {}):
+        if key.upper() not in known:
+            raise FitError(f"unknown parameter {key!r} (a .tir key such as PCX1)")
+    for key, (lo, hi) in (bounds or {}).items():
+        if not lo < hi:
+            raise FitError(f"bounds of {key}: low {lo} must be below high {hi}")
+    if loss not in LOSSES:
+        raise FitError(f"unknown loss {loss!r}; losses: {', '.join(LOSSES)}")
+    if "fz" not in dataset or len(dataset) == 0:
+        raise FitError(f"{dataset.source or 'dataset'}: no samples with a normal load fz")
+    return tuple(stages)
+
+
+def _skip(st: Stage, samples: int, why: str) -> StageOutcome:
+    return StageOutcome(st.name, st.title, (), (), samples, 0, 0, 0, math.nan, math.nan, 0.0, skipped=why)
+
+
+def _run_stage(least_squares: Callable[..., object], st: Stage, tyre: Tyre, dataset: Dataset, seed: bool,
+               fixed: set, bounds: Mapping[str, Tuple[float, float]], loss: str,
+               progress: Optional[ProgressCallback], f_scale: float, max_samples: int, max_iterations: int,
+               alpha_pure: float, kappa_pure: float) -> StageOutcome:
+    """Fit one stage in place on ``tyre``."""
+    clock = time.perf_counter()
+    if st.channel not in dataset:
+        return _skip(st, 0, f"no {st.channel} channel in the data")
+    mask = domain_mask(dataset, st.domain, alpha_pure, kappa_pure) & np.isfinite(dataset[st.channel])
+    data = dataset.select(mask)
+    if len(data) < MIN_SAMPLES:
+        return _skip(st, len(data), f"{len(data)} samples in its domain ({st.domain}), fewer than {MIN_SAMPLES}")
+    params = tyre.params
+    levels = levels_of(data, params["FNOMIN"])
+    kept: List[Tuple[str, str]] = []
+    free: List[str] = []
+    for key in st.parameters:
+        missing = levels.missing(key)
+        if key in fixed:
+            kept.append((key, "fixed by the user"))
+        elif missing:
+            kept.append((key, "data lack " + ", ".join(missing)))
+        else:
+            free.append(key)
+    if seed:
+        seed_data = dataset if st.domain == "combined" else data
+        for key, value in seeds_for(st.name, tyre, seed_data, alpha_pure, kappa_pure).items():
+            if key in free and math.isfinite(value):
+                lo, hi = bounds.get(key, (-math.inf, math.inf))
+                params[key] = float(np.clip(value, lo, hi))
+    if not free:
+        return _skip(st, len(data), "no parameter of the stage is identifiable or free")
+    subset = data.select(np.unique(np.linspace(0, len(data) - 1, max_samples).astype(int))) \
+        if len(data) > max_samples else data
+    basic = [k for k in free if k not in NEEDS]
+    passes = ([basic] if 0 < len(basic) < len(free) else []) + [free]
+    if progress is not None:
+        progress(Progress(st.name, "start", 0, 0, math.nan,
+                          f"{st.title}: {len(free)} parameters, {len(subset)} of {len(data)} samples"))
+    iterations = nfev = 0
+    initial_cost = math.nan
+    for group in passes:
+        problem = _Problem(st, tyre, subset, group, levels, bounds, progress, iterations, nfev)
+        x0 = problem.start()
+        initial_cost = problem.initial_cost if math.isnan(initial_cost) else initial_cost
+        result = least_squares(problem.residuals, x0, jac=problem.jacobian, bounds=problem.bounds(), method="trf",
+                               loss=loss, f_scale=f_scale, x_scale="jac", max_nfev=max_iterations, ftol=1e-9,
+                               xtol=1e-9, gtol=1e-9)
+        problem.set(result.x)
+        iterations, nfev = problem.iterations, problem.nfev
+    outcome = StageOutcome(st.name, st.title, tuple(free), tuple(kept), len(data), len(subset), iterations, nfev,
+                           initial_cost, problem.cost(result.x), time.perf_counter() - clock,
+                           message=str(result.message))
+    if progress is not None:
+        progress(Progress(st.name, "done", problem.iterations, problem.nfev, outcome.cost_end, outcome.message))
+    return outcome
+
+
+class _Problem:
+    """The least-squares problem of one stage: scaled residuals, constraint penalties, Jacobian."""
+
+    def __init__(self, st: Stage, tyre: Tyre, data: Dataset, free: List[str], levels: Levels,
+                 bounds: Mapping[str, Tuple[float, float]], progress: Optional[ProgressCallback],
+                 iterations: int, nfev: int) -> None:
+        self.stage = st
+        self.tyre = tyre
+        self.params = tyre.params
+        self.free = free
+        self.levels = levels
+        self.limits = [bounds.get(k, (-math.inf, math.inf)) for k in free]
+        self.inputs = _Inputs(data, tyre)
+        self.measured = data[st.channel]
+        self.scale = max(float(np.percentile(np.abs(self.measured), 99)), 1e-9)
+        self.column = OUTPUT_INDEX[st.channel]
+        self.penalty = PENALTY_WEIGHT * math.sqrt(len(data))
+        self.nfev = nfev
+        self.iterations = iterations
+        self.initial_cost = math.nan
+        self.progress = progress
+        self._last: Tuple[bytes, Array] = (b"", np.empty(0))
+
+    def start(self) -> Array:
+        """The start values, moved inside the bounds."""
+        x0 = np.array([self.params[k] for k in self.free])
+        lo, hi = self.bounds()
+        inside = np.clip(x0, lo, hi)
+        span = np.where(np.isfinite(hi - lo), hi - lo, np.maximum(np.abs(inside), 1.0))
+        inside = np.minimum(np.maximum(inside, lo + 1e-6 * span), hi - 1e-6 * span)
+        self.initial_cost = self.cost(inside)
+        return inside
+
+    def bounds(self) -> Tuple[Array, Array]:
+        return np.array([b[0] for b in self.limits]), np.array([b[1] for b in self.limits])
+
+    def set(self, x: Array) -> None:
+        for key, value in zip(self.free, x):
+            self.params[key] = float(value)
+
+    def residuals(self, x: Array) -> Array:
+        key = x.tobytes()
+        if key == self._last[0]:
+            return self._last[1]
+        self.set(x)
+        self.nfev += 1
+        model = self.inputs.evaluate(self.tyre)[:, self.column]
+        r = (model - self.measured) / self.scale
+        r = np.where(np.isfinite(r), r, 10.0)
+        constraints = CONSTRAINTS.get(self.stage.name, ())
+        if constraints:
+            g = np.concatenate([np.ravel(c(self.params, self.levels)) for _, c in constraints])
+            r = np.concatenate([r, self.penalty * np.minimum(g, 0.0)])
+        self._last = (key, r)
+        return r
+
+    def cost(self, x: Array) -> float:
+        return float(0.5 * np.sum(self.residuals(x) ** 2))
+
+    def jacobian(self, x: Array) -> Array:
+        r0 = self.residuals(x).copy()
+        lo, hi = self.bounds()
+        jac = np.empty((r0.size, x.size))
+        for j in range(x.size):
+            h = DIFF_STEP * max(abs(x[j]), 0.1)
+            if x[j] + h > hi[j]:
+                h = -h
+            xj = x.copy()
+            xj[j] += h
+            jac[:, j] = (self.residuals(xj) - r0) / h
+        self.residuals(x)
+        self.iterations += 1
+        if self.progress is not None:
+            self.progress(Progress(self.stage.name, "iteration", self.iterations, self.nfev,
+                                   float(0.5 * np.sum(r0 ** 2))))
+        return jac
+
+
+def fit_files(paths: Sequence[PathLike], start: Optional[PathLike] = None, **options: object) -> FitResult:
+    """Read, condition and fit measurement files in one call: :func:`tyrekit.fit.read_many`,
+    :func:`tyrekit.fit.condition` with its defaults, then :func:`fit` with ``options``."""
+    from tyrekit.fit.condition import condition
+    from tyrekit.fit.data import read_many
+
+    data = condition(read_many(paths))
+    tyre = read_tir(os.fspath(start)) if start is not None else None
+    return fit(data, start=tyre, **options)  # type: ignore[arg-type]
+
+

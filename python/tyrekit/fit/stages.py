@@ -1,0 +1,186 @@
+"""The fitting stages, their parameter groups, and every physical constraint in one place.
+
+The stages run in the order MF-Tool and OptimumTire use: Fx0 -> Fy0 -> Mz0 -> Fx combined -> Fy combined ->
+Mz combined -> Mx -> My; each fits its group with the groups of earlier stages fixed. A parameter whose effect
+the data cannot show (a pressure term without pressure steps, a camber term without camber steps, a
+load-squared term with fewer than three loads) is left at its start value, and the report says so.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable, Dict, Mapping, Tuple
+
+import numpy as np
+
+from tyrekit.fit.data import Array
+
+INF = math.inf
+
+
+@dataclass(frozen=True)
+class Stage:
+    """One fitting stage: a measured channel, the samples it uses and the parameters it fits."""
+
+    name: str
+    """Short name, used by ``--stages`` ("fx0", "fy0", "mz0", "fx", "fy", "mz", "mx", "my")."""
+    title: str
+    """What the stage fits, for reports."""
+    channel: str
+    """Measured Dataset channel the residuals compare ("fx", "fy", "mz", "mx", "my")."""
+    domain: str
+    """Samples used: "pure_long" (alpha ~ 0), "pure_lat" (kappa ~ 0), "combined" (both slips), "all"."""
+    slip: str
+    """Slip channel plotted on the horizontal axis of the stage's figures ("kappa" or "alpha")."""
+    parameters: Tuple[str, ...]
+    """The .tir keys the stage fits, if the data can identify them (see :data:`NEEDS`)."""
+
+
+def _keys(prefix: str, numbers: str) -> Tuple[str, ...]:
+    return tuple(f"{prefix}{n}" for n in numbers.split())
+
+
+STAGES: Tuple[Stage, ...] = (
+    Stage("fx0", "Fx, pure longitudinal slip", "fx", "pure_long", "kappa",
+          _keys("PCX", "1") + _keys("PDX", "1 2 3") + _keys("PEX", "1 2 3 4") + _keys("PKX", "1 2 3")
+          + _keys("PHX", "1 2") + _keys("PVX", "1 2") + _keys("PPX", "1 2 3 4")),
+    Stage("fy0", "Fy, pure side slip", "fy", "pure_lat", "alpha",
+          _keys("PCY", "1") + _keys("PDY", "1 2 3") + _keys("PEY", "1 2 3 4 5") + _keys("PKY", "1 2 3 4 5 6 7")
+          + _keys("PHY", "1 2") + _keys("PVY", "1 2 3 4") + _keys("PPY", "1 2 3 4 5")),
+    Stage("mz0", "Mz, pure side slip", "mz", "pure_lat", "alpha",
+          _keys("QBZ", "1 2 3 4 5 9 10") + _keys("QCZ", "1") + _keys("QDZ", "1 2 3 4 6 7 8 9 10 11")
+          + _keys("QEZ", "1 2 3 4 5") + _keys("QHZ", "1 2 3 4") + _keys("PPZ", "1 2")),
+    Stage("fx", "Fx, combined slip", "fx", "combined", "kappa",
+          _keys("RBX", "1 2 3") + _keys("RCX", "1") + _keys("REX", "1 2") + _keys("RHX", "1")),
+    Stage("fy", "Fy, combined slip", "fy", "combined", "kappa",
+          _keys("RBY", "1 2 3 4") + _keys("RCY", "1") + _keys("REY", "1 2") + _keys("RHY", "1 2")
+          + _keys("RVY", "1 2 3 4 5 6")),
+    Stage("mz", "Mz, combined slip", "mz", "combined", "kappa", _keys("SSZ", "1 2 3 4")),
+    Stage("mx", "Mx, overturning couple", "mx", "all", "alpha",
+          _keys("QSX", "1 2 3 12 13 14") + ("PPMX1",)),
+    Stage("my", "My, rolling resistance", "my", "all", "kappa", _keys("QSY", "1 2 3 4 5 6 7 8")),
+)
+"""Every stage, in fitting order. Mx fits the terms a steady-state sweep identifies (QSX4..QSX11, the
+Besselink load/force interaction terms, keep their start values unless given a start file that sets them)."""
+
+STAGE_NAMES: Tuple[str, ...] = tuple(s.name for s in STAGES)
+
+
+def stage(name: str) -> Stage:
+    """The stage called ``name``; ValueError listing the names otherwise."""
+    for s in STAGES:
+        if s.name == name:
+            return s
+    raise ValueError(f"unknown stage {name!r}; stages: {', '.join(STAGE_NAMES)}")
+
+
+BOUNDS: Dict[str, Tuple[float, float]] = {
+    # shape factors C > 0 (a peak needs C > 1 for the sine forms; the cosine forms of Mz, G need C > 0)
+    "PCX1": (1.0, 2.5), "PCY1": (1.0, 2.5), "QCZ1": (0.5, 2.0), "RCX1": (0.2, 2.0), "RCY1": (0.2, 2.0),
+    # peak factors D > 0 (friction, trail)
+    "PDX1": (0.05, 5.0), "PDY1": (0.05, 5.0), "QDZ1": (0.0, 1.0),
+    # curvature factors E <= 1 at the reference load (the load and sign dependence is checked by CONSTRAINTS)
+    "PEX1": (-20.0, 1.0), "PEY1": (-20.0, 1.0), "QEZ1": (-20.0, 1.0), "REX1": (-20.0, 1.0), "REY1": (-20.0, 1.0),
+    "PEX4": (-1.0, 1.0), "PEY3": (-1.0, 1.0),
+    # slip stiffnesses: K_xkappa > 0; K_yalpha < 0 in ISO-W with a positive, bounded load of its peak
+    "PKX1": (0.0, 300.0), "PKY1": (-300.0, 0.0), "PKY2": (0.05, 20.0), "PKY4": (0.5, 3.0),
+    # stiffness factors B > 0
+    "QBZ1": (0.0, 100.0), "QBZ9": (0.0, 100.0), "RBX1": (0.0, 200.0), "RBY1": (0.0, 200.0),
+    "RBX2": (-200.0, 200.0), "RBY2": (-200.0, 200.0),
+    # rolling resistance: load exponent and constant term positive
+    "QSY1": (0.0, 0.2), "QSY7": (0.05, 3.0),
+}
+"""Bounds (low, high) per .tir key; a key not listed is unbounded. User bounds replace these."""
+
+NEEDS: Dict[str, Tuple[str, ...]] = {}
+"""What variation in the data a parameter needs to be identified: "load2"/"load3" (two or three load
+steps), "camber2"/"camber3", "pressure2"/"pressure3", "speed2"/"speed3". Keys not listed need nothing."""
+
+
+def _need(requirement: Tuple[str, ...], names: str) -> None:
+    for key in names.split():
+        NEEDS[key] = NEEDS.get(key, ()) + requirement
+
+
+_need(("load2",), "PDX2 PEX2 PKX2 PHX2 PVX2 PDY2 PEY2 PKY2 PHY2 PVY2 PKY7 PVY4 QBZ2 QDZ2 QDZ7 QDZ9 QDZ11 "
+                  "QEZ2 QHZ2 QHZ4 REX2 REY2 RHY2 RVY2 SSZ4 QSX13 QSY6 QSY7")
+_need(("load3",), "PEX3 PKX3 PKY4 QBZ3 QEZ3")
+_need(("camber2",), "PEY4 PKY6 PKY7 PVY3 PVY4 PPY5 QBZ4 QDZ3 QDZ8 QDZ9 QEZ5 QHZ3 QHZ4 PPZ2 RVY3 SSZ3 SSZ4 "
+                    "QSX2 QSX14 PPMX1")
+_need(("camber3",), "PDX3 PEY5 PKY3 PKY5 PDY3 QBZ5 QDZ4 QDZ10 QDZ11 RBX3 RBY4 QSX12 QSY5 QSY6")
+_need(("pressure2",), "PPX1 PPX3 PPY1 PPY2 PPY3 PPY5 PPZ1 PPZ2 PPMX1 QSY8")
+_need(("pressure3",), "PPX2 PPX4 PPY4")
+_need(("speed2",), "QSY3")
+_need(("speed3",), "QSY4")
+
+
+@dataclass(frozen=True)
+class Levels:
+    """The nominal operating levels present in a stage's data, for identifiability and constraints."""
+
+    dfz: Array
+    """Normalised load increments (F_z - F_z0)/F_z0 of the load steps (4.E2a) [-]."""
+    gamma: Array
+    """Inclination steps [rad]."""
+    pressure: int
+    """Number of pressure steps."""
+    speed: int
+    """Number of speed steps."""
+
+    def count(self, what: str) -> int:
+        """Number of steps of "load", "camber", "pressure" or "speed"."""
+        return {"load": len(self.dfz), "camber": len(self.gamma), "pressure": self.pressure,
+                "speed": self.speed}[what]
+
+    def missing(self, key: str) -> Tuple[str, ...]:
+        """The requirements of ``key`` (see :data:`NEEDS`) the levels do not meet, e.g. ("pressure2",)."""
+        return tuple(r for r in NEEDS.get(key, ()) if self.count(r[:-1]) < int(r[-1]))
+
+
+Constraint = Callable[[Mapping[str, float], Levels], Array]
+
+_SIGNS = np.array([-1.0, 1.0])
+
+
+def _e_x(p: Mapping[str, float], lv: Levels) -> Array:
+    """E_x (4.E14) at every load step and both signs of kappa_x."""
+    d = lv.dfz[:, None]
+    return (p["PEX1"] + p["PEX2"] * d + p["PEX3"] * d * d) * (1.0 - p["PEX4"] * _SIGNS[None, :])
+
+
+def _e_y(p: Mapping[str, float], lv: Levels) -> Array:
+    """E_y (4.E24) at every load step, camber step and both signs of alpha_y."""
+    d = lv.dfz[:, None, None]
+    g = lv.gamma[None, :, None]
+    return (p["PEY1"] + p["PEY2"] * d) * (1.0 + p["PEY5"] * g * g - (p["PEY3"] + p["PEY4"] * g) * _SIGNS)
+
+
+def _e_t_extremes(p: Mapping[str, float], lv: Levels) -> Array:
+    """E_t (4.E44) at its two extremes over alpha_t (the arctan factor at -1 and +1), every load and camber."""
+    d = lv.dfz[:, None, None]
+    g = lv.gamma[None, :, None]
+    base = p["QEZ1"] + p["QEZ2"] * d + p["QEZ3"] * d * d
+    return base * (1.0 + (p["QEZ4"] + p["QEZ5"] * g) * _SIGNS)
+
+
+CONSTRAINTS: Dict[str, Tuple[Tuple[str, Constraint], ...]] = {
+    "fx0": (
+        ("mu_x > 0 (4.E12, 4.E13)", lambda p, lv: p["PDX1"] + p["PDX2"] * lv.dfz),
+        ("K_xkappa > 0 (4.E15)", lambda p, lv: p["PKX1"] + p["PKX2"] * lv.dfz),
+        ("E_x <= 1 (4.E14)", lambda p, lv: 1.0 - _e_x(p, lv)),
+    ),
+    "fy0": (
+        ("mu_y > 0 (4.E22, 4.E23)", lambda p, lv: p["PDY1"] + p["PDY2"] * lv.dfz),
+        ("E_y <= 1 (4.E24)", lambda p, lv: 1.0 - _e_y(p, lv)),
+    ),
+    "mz0": (
+        ("D_t > 0 (4.E42)", lambda p, lv: p["QDZ1"] + p["QDZ2"] * lv.dfz),
+        ("B_t > 0 (4.E40)", lambda p, lv: p["QBZ1"] + p["QBZ2"] * lv.dfz + p["QBZ3"] * lv.dfz ** 2),
+        ("E_t <= 1 (4.E44)", lambda p, lv: 1.0 - _e_t_extremes(p, lv)),
+    ),
+    "fx": (("E_xalpha <= 1 (4.E56)", lambda p, lv: 1.0 - (p["REX1"] + p["REX2"] * lv.dfz)),),
+    "fy": (("E_ykappa <= 1 (4.E64)", lambda p, lv: 1.0 - (p["REY1"] + p["REY2"] * lv.dfz)),),
+}
+"""Per stage: (description, g(params, levels)) pairs; every element of g must be >= 0. Together with
+:data:`BOUNDS` these are all the physical constraints the fitter keeps."""
