@@ -9,11 +9,12 @@ the core per residual evaluation; the Jacobian is by forward differences, one ca
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import time
 from dataclasses import dataclass, field
-from typing import Callable, Dict, List, Mapping, Optional, Sequence, Tuple
+from typing import Callable, ContextManager, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -38,6 +39,8 @@ PENALTY_WEIGHT = 30.0
 """Weight of a constraint violation, per unit violation, relative to one sample's scaled residual x sqrt(n)."""
 DIFF_STEP = 1e-6
 """Relative forward-difference step of the Jacobian (absolute below |x| = 0.1)."""
+KAPPA_SWEEP = 0.05
+"""Range of kappa [-] above which a condition block counts as a longitudinal (drive/brake) sweep."""
 OUTPUT_INDEX = {name: i for i, name in enumerate(_core.OUTPUT_NAMES)}
 
 
@@ -133,14 +136,35 @@ def _outputs(tyre: Tyre, data: Dataset, channels: Sequence[str]) -> List[Array]:
     return [table[:, OUTPUT_INDEX[c]] for c in channels]
 
 
+def longitudinal_sweeps(data: Dataset) -> Array:
+    """Samples of condition blocks that sweep kappa (its 5..95 % range in the block exceeds
+    :data:`KAPPA_SWEEP`): the drive/brake runs, told apart from cornering runs whose slip ratio only scatters.
+    Blocks are the ``block`` channel of :func:`tyrekit.fit.condition`, else the distinct nominal conditions."""
+    kappa = data.get("kappa", 0.0)
+    if "block" in data:
+        _, group = np.unique(data["block"], return_inverse=True)
+    else:
+        _, group = condition_groups(data)
+    group = group.ravel()
+    order = np.argsort(group, kind="stable")
+    bounds = np.flatnonzero(np.diff(group[order], prepend=-1))
+    sweeping = np.zeros(int(group.max()) + 1 if group.size else 0, dtype=bool)
+    for g, part in zip(group[order][bounds], np.split(kappa[order], bounds[1:])):
+        lo, hi = np.percentile(part, [5, 95])
+        sweeping[g] = hi - lo > KAPPA_SWEEP
+    return sweeping[group]
+
+
 def domain_mask(data: Dataset, domain: str, alpha_pure: float, kappa_pure: float) -> Array:
-    """Samples of a stage domain: "pure_long" |alpha| <= alpha_pure, "pure_lat" |kappa| <= kappa_pure,
-    "combined" |kappa| > kappa_pure (the longitudinal sweeps, at every slip angle: those at alpha ~ 0 pin the
-    kappa-induced side force S_Vykappa where the cornering data cannot), "all" every sample."""
+    """Samples of a stage domain. Longitudinal sweeps are found by :func:`longitudinal_sweeps`:
+    "pure_long" their samples with |alpha| <= alpha_pure; "pure_lat" the other (side-slip) sweeps' samples
+    with |kappa| <= kappa_pure; "combined" every sample of the longitudinal sweeps (those at alpha ~ 0 pin
+    the kappa-induced side force S_Vykappa where the cornering data cannot); "all" every sample."""
     alpha = np.abs(data.get("alpha", 0.0))
     kappa = np.abs(data.get("kappa", 0.0))
-    masks = {"pure_long": alpha <= alpha_pure, "pure_lat": kappa <= kappa_pure,
-             "combined": kappa > kappa_pure, "all": np.ones(len(data), dtype=bool)}
+    sweeps = longitudinal_sweeps(data) if len(data) else np.zeros(0, dtype=bool)
+    masks = {"pure_long": sweeps & (alpha <= alpha_pure), "pure_lat": ~sweeps & (kappa <= kappa_pure),
+             "combined": sweeps, "all": np.ones(len(data), dtype=bool)}
     return masks[domain]
 
 
@@ -291,9 +315,10 @@ def _run_stage(least_squares: Callable[..., object], st: Stage, tyre: Tyre, data
         problem = _Problem(st, tyre, subset, group, levels, bounds, progress, iterations, nfev)
         x0 = problem.start()
         initial_cost = problem.initial_cost if math.isnan(initial_cost) else initial_cost
-        result = least_squares(problem.residuals, x0, jac=problem.jacobian, bounds=problem.bounds(), method="trf",
-                               loss=loss, f_scale=f_scale, x_scale="jac", max_nfev=max_iterations, ftol=1e-9,
-                               xtol=1e-9, gtol=1e-9)
+        with _single_threaded_blas():
+            result = least_squares(problem.residuals, x0, jac=problem.jacobian, bounds=problem.bounds(),
+                                   method="trf", loss=loss, f_scale=f_scale, x_scale="jac",
+                                   max_nfev=max_iterations, ftol=1e-9, xtol=1e-9, gtol=1e-9)
         problem.set(result.x)
         iterations, nfev = problem.iterations, problem.nfev
     outcome = StageOutcome(st.name, st.title, tuple(free), tuple(kept), len(data), len(subset), iterations, nfev,
@@ -302,6 +327,16 @@ def _run_stage(least_squares: Callable[..., object], st: Stage, tyre: Tyre, data
     if progress is not None:
         progress(Progress(st.name, "done", problem.iterations, problem.nfev, outcome.cost_end, outcome.message))
     return outcome
+
+
+def _single_threaded_blas() -> ContextManager[object]:
+    """One BLAS thread while optimising: the SVD of a tall, thin Jacobian in each trust-region step is several
+    times faster single-threaded than with threads contending on a small machine. No-op without threadpoolctl."""
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:
+        return contextlib.nullcontext()
+    return threadpool_limits(limits=1, user_api="blas")
 
 
 class _Problem:

@@ -149,7 +149,7 @@ def figures(result: FitResult) -> List[Figure]:
         columns = min(3, len(order))
         rows = int(math.ceil(len(order) / columns))
         fig = Figure(figsize=(4.2 * columns, 3.4 * rows + 0.8))
-        fig.suptitle(f"{st.title} ({st.name}): measured (dots) and fitted model (lines)")
+        fig.suptitle(f"{st.title} ({st.name})\nmeasured (dots), fitted model (lines)", fontsize=9)
         for panel, g in enumerate(order):
             ax = fig.add_subplot(rows, columns, panel + 1)
             _panel(ax, result, st, data.select(group == g), keys[g], panel_channels)

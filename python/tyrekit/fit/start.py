@@ -178,16 +178,17 @@ def seed_fy0(tyre: Tyre, data: Dataset) -> Seeds:
 
 def seed_mz0(tyre: Tyre, data: Dataset) -> Seeds:
     """Mz0 seeds: the trail at the origin t_0 = -M_z/F_y per load step gives QDZ1, QDZ2 through
-    D_t = (QDZ1 + QDZ2 dfz) F_z R_0 / F_z0 (4.E42); the slip angle alpha_0 where M_z changes sign gives
-    QBZ1 = tan(pi / (2 QCZ1)) / alpha_0, where the cosine of (4.58) reaches zero (with E_t = 0)."""
+    D_t = (QDZ1 + QDZ2 dfz) F_z R_0 / F_z0 (4.E42). (B_t is not seeded from where M_z changes sign: with a
+    large negative E_t that point moves far from the E_t = 0 estimate and the seed misleads the fit.)"""
     ref = data.select(_reference(data))
     keys, group = condition_groups(ref, ("fz",))
     params = tyre.params
-    fz0, r0, qcz1 = params["FNOMIN"], params["UNLOADED_RADIUS"], params["QCZ1"]
-    dfz, qdz, zeros = [], [], []
+    fz0, r0 = params["FNOMIN"], params["UNLOADED_RADIUS"]
+    dfz: List[float] = []
+    qdz: List[float] = []
     for g in range(len(keys)):
         inside = group == g
-        fy, mz, alpha = ref["fy"][inside], ref["mz"][inside], ref["alpha"][inside]
+        fy, mz = ref["fy"][inside], ref["mz"][inside]
         if len(fy) < 20:
             continue
         fz = float(np.mean(ref["fz"][inside]))
@@ -196,31 +197,11 @@ def seed_mz0(tyre: Tyre, data: Dataset) -> Seeds:
             trail = -float(np.dot(mz[small], fy[small]) / np.dot(fy[small], fy[small]))
             dfz.append((fz - fz0) / fz0)
             qdz.append(trail * fz0 / (r0 * fz))
-        zero = _sign_change_slip(alpha, mz)
-        if zero is not None:
-            zeros.append(zero)
     seeds: Seeds = {}
     if qdz:
         qdz1, qdz2 = _load_fit(np.array(dfz), np.array(qdz))
         seeds.update({"QDZ1": max(qdz1, 1e-3), "QDZ2": qdz2})
-    if zeros:
-        seeds["QBZ1"] = math.tan(math.pi / (2.0 * qcz1)) / float(np.median(zeros))
     return seeds
-
-
-def _sign_change_slip(alpha: Array, mz: Array) -> Optional[float]:
-    """|alpha| beyond the peak of the odd part of M_z(alpha) where it first changes sign; None if it does not."""
-    width = math.radians(0.5)
-    bins = np.floor(np.abs(alpha) / width).astype(int)
-    if bins.max() < 4:
-        return None
-    odd = np.bincount(bins, weights=np.sign(alpha) * mz) / np.maximum(np.bincount(bins), 1)
-    occupied = np.bincount(bins) > 0
-    odd = odd[occupied]
-    centres = (np.flatnonzero(occupied) + 0.5) * width
-    top = int(np.argmax(np.abs(odd)))
-    after = np.flatnonzero(np.sign(odd[top:]) != np.sign(odd[top]))
-    return float(centres[top + after[0]]) if after.size else None
 
 
 def _cosine_weight_b(ratio: float, slip: float) -> Optional[float]:

@@ -1,0 +1,104 @@
+"""``tyrekit fit``: fit a .tir to measured data, with a quality report. Registered by :func:`add_fit_command`.
+
+Prints per-stage progress to stderr and the report table to stdout; user mistakes raise ValueError subclasses
+(DataError, FitError, TirError), which ``tyrekit.cli.main`` reports as one line with exit status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from typing import List
+
+FIT_EPILOG = """\
+data files: Calspan TTC run files (.dat ASCII with name and unit lines, .mat MAT v5), TYDEX 1.3 (.tdx),
+  or CSV (.csv) with columns named like tyrekit channels (fz, kappa, alpha, gamma, p, vx, fx, fy, mz, mx, my;
+  ISO-W axes, SI units). Axes, signs and units are converted at reading; several files are joined.
+conditioning: samples are labelled with their nominal load, camber, pressure and speed; samples off every
+  level, within --settle seconds of a change, or in the warm-up (--warmup seconds, --warmup-blocks blocks)
+  are dropped; --downsample N keeps every N-th.
+stages (fitted in this order): fx0 fy0 mz0 fx fy mz mx my; a stage without data for it is skipped.
+
+example:
+  tyrekit fit B1654run21.dat B1654run41.dat -o fitted.tir --report report.pdf
+  tyrekit fit run.tdx -o fitted.tir --stages fy0,mz0 --start start.tir --fix PKY3,PKY5 --loss soft_l1
+"""
+
+
+def add_fit_command(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``fit`` subcommand to the ``tyrekit`` command's subparsers."""
+    from tyrekit.fit.fitter import LOSSES
+    from tyrekit.fit.stages import STAGE_NAMES
+
+    fit = subparsers.add_parser(
+        "fit",
+        help="fit Magic Formula parameters to measured data and write a .tir",
+        description="Read measured tyre data, condition it, fit the Magic Formula stage by stage and write the "
+        "fitted .tir (read back to check the round trip), with a quality report.",
+        epilog=FIT_EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    fit.add_argument("data", metavar="DATA", nargs="+", help="measurement files (.dat, .mat, .tdx, .csv)")
+    fit.add_argument("--output", "-o", required=True, metavar="TIR", help="where to write the fitted .tir")
+    fit.add_argument("--report", metavar="PDF", help="write the report and figures to this PDF")
+    fit.add_argument("--stages", default=",".join(STAGE_NAMES), metavar="LIST",
+                     help=f"comma-separated stages to fit (default all: {','.join(STAGE_NAMES)})")
+    fit.add_argument("--start", metavar="TIR", help="start from this .tir (default: defaults sized from the data)")
+    fit.add_argument("--fix", default="", metavar="KEYS", help="comma-separated .tir keys never fitted")
+    fit.add_argument("--loss", choices=LOSSES, default="linear", help="least-squares loss (default linear)")
+    fit.add_argument("--max-samples", type=int, default=15000, metavar="N",
+                     help="largest number of samples per stage fit (default 15000)")
+    fit.add_argument("--settle", type=float, default=0.5, metavar="S",
+                     help="drop samples within S seconds of a change of condition (default 0.5)")
+    fit.add_argument("--warmup", type=float, default=0.0, metavar="S", help="drop the first S seconds")
+    fit.add_argument("--warmup-blocks", type=int, default=0, metavar="N", help="drop the first N condition blocks")
+    fit.add_argument("--downsample", type=int, default=1, metavar="N", help="keep every N-th sample")
+    fit.add_argument("--no-condition", action="store_true", help="fit the samples as read, without conditioning")
+    fit.set_defaults(run=run_fit)
+
+
+def _split(text: str) -> List[str]:
+    return [t.strip() for t in text.split(",") if t.strip()]
+
+
+def run_fit(args: argparse.Namespace) -> int:
+    """``tyrekit fit``."""
+    try:
+        from tyrekit.fit import condition, read_many
+        from tyrekit.fit.fitter import FitError, Progress, fit
+        from tyrekit.fit.report import write_pdf
+    except ImportError as e:
+        raise ValueError(f"tyrekit fit needs scipy and matplotlib: python -m pip install 'tyrekit[fit]' ({e})")
+    from tyrekit.tyre import read_tir
+
+    if args.max_samples < 100:
+        raise FitError(f"--max-samples must be at least 100, got {args.max_samples}")
+    clock = time.perf_counter()
+    data = read_many(args.data)
+    if not args.no_condition:
+        data = condition(data, settle_time=args.settle, warmup_time=args.warmup, warmup_blocks=args.warmup_blocks,
+                         downsample=args.downsample)
+    print(f"tyrekit: {len(data)} samples from {len(args.data)} file(s)", file=sys.stderr)
+    start = read_tir(args.start) if args.start else None
+
+    def progress(event: Progress) -> None:
+        if event.event == "start":
+            print(f"tyrekit: {event.stage}: {event.message}", file=sys.stderr, flush=True)
+        elif event.event == "iteration":
+            print(f"tyrekit: {event.stage}: iteration {event.iteration}, cost {event.cost:.6g}", file=sys.stderr,
+                  flush=True)
+        else:
+            print(f"tyrekit: {event.stage}: done after {event.iteration} iterations, cost {event.cost:.6g} "
+                  f"({event.message})", file=sys.stderr, flush=True)
+
+    result = fit(data, start=start, stages=_split(args.stages), fixed=_split(args.fix), loss=args.loss,
+                 progress=progress, max_samples=args.max_samples)
+    deviation = result.write_tir(args.output)
+    print(result.report.to_text())
+    print(f"wrote {args.output} (read back: largest difference {deviation:.3g} N or N m); "
+          f"fit took {time.perf_counter() - clock:.1f} s")
+    if args.report:
+        write_pdf(result, args.report)
+        print(f"wrote {args.report}")
+    return 0
