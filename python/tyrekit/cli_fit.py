@@ -66,7 +66,7 @@ def run_fit(args: argparse.Namespace) -> int:
     """``tyrekit fit``."""
     try:
         from tyrekit.fit import condition, read_many
-        from tyrekit.fit.fitter import FitError, Progress, fit
+        from tyrekit.fit.fitter import FitError, Progress, check_options, fit
         from tyrekit.fit.report import write_pdf
     except ImportError as e:
         raise ValueError(f"tyrekit fit needs scipy and matplotlib: python -m pip install 'tyrekit[fit]' ({e})")
@@ -74,6 +74,7 @@ def run_fit(args: argparse.Namespace) -> int:
 
     if args.max_samples < 100:
         raise FitError(f"--max-samples must be at least 100, got {args.max_samples}")
+    check_options(_split(args.stages), _split(args.fix), None, args.loss)
     clock = time.perf_counter()
     data = read_many(args.data)
     if not args.no_condition:

@@ -242,10 +242,11 @@ def _from_ttc(
     """A Dataset from TTC channels (SAE axes) with their units; ``slip`` is the TTC channel read as kappa."""
     if slip not in columns:
         alternatives = [k for k in ("SR", "SL") if k in columns]
-        if not alternatives:
-            raise DataError(f"{source}: no slip ratio channel (SR or SL)")
-        notes += (f"slip channel {slip} absent, kappa read from {alternatives[0]}",)
-        slip = alternatives[0]
+        if alternatives:
+            notes += (f"{source}: slip channel {slip} absent, kappa read from {alternatives[0]}",)
+            slip = alternatives[0]
+        else:
+            notes += (f"{source}: no slip ratio channel (SR or SL): kappa taken as 0",)
     mapping = dict(TTC_CHANNELS)
     mapping.pop("SR")
     mapping[slip] = ("kappa", 1.0)
@@ -259,7 +260,8 @@ def _from_ttc(
     for required in ("FZ", "SA"):
         if required not in columns:
             raise DataError(f"{source}: no {required} channel; found {', '.join(columns)}")
-    return Dataset(out, source, notes + (f"{source}: TTC SAE axes converted to ISO-W, kappa from {slip}",))
+    kappa_note = f", kappa from {slip}" if slip in columns else ""
+    return Dataset(out, source, notes + (f"{source}: TTC SAE axes converted to ISO-W{kappa_note}",))
 
 
 def read_ttc_dat(path: PathLike, *, slip: str = "SR") -> Dataset:

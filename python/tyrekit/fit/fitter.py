@@ -222,7 +222,9 @@ def fit(
     """
     from scipy.optimize import least_squares
 
-    wanted = _check(stages, fixed, bounds, loss, dataset)
+    wanted = check_options(stages, fixed, bounds, loss)
+    if "fz" not in dataset or len(dataset) == 0:
+        raise FitError(f"{dataset.source or 'dataset'}: no samples with a normal load fz")
     all_bounds = dict(BOUNDS)
     all_bounds.update({k.upper(): (float(lo), float(hi)) for k, (lo, hi) in (bounds or {}).items()})
     fixed_set = {k.upper() for k in fixed}
@@ -247,8 +249,9 @@ def fit(
                      kappa_pure=kappa_pure, notes=tuple(notes))
 
 
-def _check(stages: Sequence[str], fixed: Sequence[str], bounds: Optional[Mapping[str, Tuple[float, float]]],
-           loss: str, dataset: Dataset) -> Tuple[str, ...]:
+def check_options(stages: Sequence[str], fixed: Sequence[str] = (),
+                  bounds: Optional[Mapping[str, Tuple[float, float]]] = None, loss: str = "linear") -> Tuple[str, ...]:
+    """The stage names, after checking the options of :func:`fit`; FitError naming the first bad one."""
     known = {row.name for row in PARAMETERS}
     for name in stages:
         if name not in STAGE_NAMES:
@@ -261,8 +264,6 @@ def _check(stages: Sequence[str], fixed: Sequence[str], bounds: Optional[Mapping
             raise FitError(f"bounds of {key}: low {lo} must be below high {hi}")
     if loss not in LOSSES:
         raise FitError(f"unknown loss {loss!r}; losses: {', '.join(LOSSES)}")
-    if "fz" not in dataset or len(dataset) == 0:
-        raise FitError(f"{dataset.source or 'dataset'}: no samples with a normal load fz")
     return tuple(stages)
 
 

@@ -88,6 +88,9 @@ BOUNDS: Dict[str, Tuple[float, float]] = {
     # stiffness factors B > 0
     "QBZ1": (0.0, 100.0), "QBZ9": (0.0, 100.0), "RBX1": (0.0, 200.0), "RBY1": (0.0, 200.0),
     "RBX2": (-200.0, 200.0), "RBY2": (-200.0, 200.0),
+    # kappa-induced side force S_Vykappa = D sin(r_Vy5 arctan(r_Vy6 kappa)) (4.E66) keeps one sign on each side of
+    # kappa = 0 only for |r_Vy5| <= 2; beyond, it oscillates near the origin where data are sparse
+    "RVY5": (-2.0, 2.0),
     # rolling resistance: load exponent and constant term positive
     "QSY1": (0.0, 0.2), "QSY7": (0.05, 3.0),
 }

@@ -1,8 +1,9 @@
 """Synthetic test runs from a known tyre: the protocol of a flat-track rig, with noise and a slow drift.
 
 For testing the fitter (recovery of known curves) and for benchmarks. A run steps through every pressure,
-camber and load, and at each condition sweeps one slip triangularly 0 -> +max -> -max -> 0; the condition
-changes take a ramp of ``ramp_time`` seconds (transients for the conditioning to drop).
+camber and load, and at each condition holds zero slip for ``ramp_time`` seconds, then sweeps one slip
+triangularly 0 -> +max -> -max -> 0; the condition changes take a ramp of ``ramp_time`` seconds (transients
+for the conditioning to drop).
 """
 
 from __future__ import annotations
@@ -35,7 +36,8 @@ def synthetic_run(
     drift: float = 0.005,
     seed: int = 0,
 ) -> Dataset:
-    """A synthetic run of ``tyre`` evaluated with its MF-Tyre equations, limits off.
+    """A synthetic run of ``tyre`` evaluated with its MF-Tyre equations, limits off: the inputs, the loaded and
+    effective radii (exact), and the five forces and moments with noise and drift.
 
     Parameters
     ----------
@@ -45,7 +47,8 @@ def synthetic_run(
         (default: the tyre's INFLPRES); slip_angles : slip angles of the kappa sweeps [rad].
     max_slip : sweep amplitude (default 12 deg for alpha, 0.25 for kappa).
     speed : forward speed [m/s]; rate : samples per second [Hz].
-    sweep_time : duration of one sweep [s]; ramp_time : duration of each change of condition [s].
+    sweep_time : duration of one sweep [s]; ramp_time : duration of each change of condition and of the hold
+        at zero slip before each sweep [s].
     noise : standard deviation of the measurement noise of each force and moment, as a fraction of its
         peak over the run [-]; the load channel has the same relative noise on the model input.
     drift : amplitude of a slow sinusoidal offset (one period over the run) of each force and moment, as a
@@ -69,8 +72,8 @@ def synthetic_run(
                     if previous is not None and n_ramp:
                         ramp = np.linspace(0.0, 1.0, n_ramp)[:, None] * (target - previous) + previous
                         _append(parts, ramp, np.zeros(n_ramp), sweep)
-                    steady = np.tile(target, (n_sweep, 1))
-                    _append(parts, steady, triangle, sweep)
+                    steady = np.tile(target, (n_ramp + n_sweep, 1))
+                    _append(parts, steady, np.concatenate([np.zeros(n_ramp), triangle]), sweep)
                     previous = target
     inputs = {k: np.concatenate(v) for k, v in parts.items()}
     n = len(inputs["fz"])
@@ -80,7 +83,7 @@ def synthetic_run(
     t = np.arange(n) / rate
     slow = np.sin(2.0 * math.pi * t / t[-1])
     channels = {"t": t, "vx": np.full(n, speed), "fz": fz_true, "kappa": inputs["kappa"], "alpha": inputs["alpha"],
-                "gamma": inputs["gamma"], "p": inputs["p"]}
+                "gamma": inputs["gamma"], "p": inputs["p"], "rl": np.asarray(out.rl), "re": np.asarray(out.re)}
     for name in CHANNELS_MEASURED:
         clean = np.asarray(getattr(out, name))
         peak = float(np.max(np.abs(clean))) or 1.0

@@ -1,0 +1,110 @@
+"""``tyrekit fit`` end to end, the Python API's errors and the .tir export round trip."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import tyrekit
+from conftest import BOOK_APP3
+
+pytest.importorskip("scipy")
+pytest.importorskip("matplotlib")
+from tyrekit import fit  # noqa: E402
+from tyrekit.fit.fitter import FitError, Progress, fit as run_fit  # noqa: E402
+from tyrekit.fit.synthetic import synthetic_run  # noqa: E402
+from test_cli import assert_one_line_error, run  # noqa: E402
+
+TTC_NAMES = ["ET", "V", "SA", "IA", "P", "FX", "FY", "FZ", "MX", "MZ", "SR"]
+TTC_UNITS = ["s", "kph", "deg", "deg", "kPa", "N", "N", "N", "N-m", "N-m", "none"]
+
+
+def small_run() -> fit.Dataset:
+    truth = tyrekit.read_tir(BOOK_APP3)
+    return synthetic_run(truth, sweep="alpha", loads=(2000.0, 4000.0, 6000.0), rate=8.0, seed=7)
+
+
+def write_as_ttc_dat(data: fit.Dataset, path: Path) -> None:
+    """The run in TTC conventions: SAE axes, km/h, kPa, degrees."""
+    deg = 180 / np.pi
+    columns = [data["t"], data["vx"] * 3.6, -data["alpha"] * deg, data["gamma"] * deg, data["p"] / 1e3,
+               data["fx"], -data["fy"], -data["fz"], data["mx"], -data["mz"], data["kappa"]]
+    lines = ["synthetic cornering run", "\t".join(TTC_NAMES), "\t".join(TTC_UNITS)]
+    lines += ["\t".join(f"{v:.6g}" for v in row) for row in np.column_stack(columns)]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def test_cli_fit_writes_tir_and_pdf(tmp_path: Path) -> None:
+    data_file = tmp_path / "B0000run1.dat"
+    write_as_ttc_dat(small_run(), data_file)
+    out, pdf = tmp_path / "fitted.tir", tmp_path / "report.pdf"
+    result = run("fit", str(data_file), "-o", str(out), "--report", str(pdf), "--stages", "fy0,mz0",
+                 "--fix", "PHY2")
+    assert result.returncode == 0, result.stderr
+    assert "fy0: iteration" in result.stderr and "mz0: done" in result.stderr
+    assert "RMS/peak" in result.stdout and "PHY2" in result.stdout
+    assert pdf.read_bytes().startswith(b"%PDF") and pdf.stat().st_size > 10_000
+    fitted = tyrekit.read_tir(out)
+    truth = tyrekit.read_tir(BOOK_APP3)
+    alpha = np.radians(np.linspace(-10, 10, 41))
+    a = truth.steady_state(4000.0, alpha=alpha, vx=11.1, limits=False).fy
+    b = fitted.steady_state(4000.0, alpha=alpha, vx=11.1, limits=False).fy
+    assert np.max(np.abs(a - b)) < 0.02 * np.max(np.abs(a))
+
+
+@pytest.mark.parametrize(
+    ("args", "fragment"),
+    [
+        (["--stages", "fy9"], "unknown stage 'fy9'"),
+        (["--fix", "NOT_A_KEY"], "unknown parameter 'NOT_A_KEY'"),
+        (["--max-samples", "5"], "--max-samples"),
+    ],
+)
+def test_cli_fit_user_errors_are_one_line(tmp_path: Path, args: list, fragment: str) -> None:
+    data_file = tmp_path / "run.dat"
+    write_as_ttc_dat(small_run(), data_file)
+    assert_one_line_error(run("fit", str(data_file), "-o", str(tmp_path / "o.tir"), *args), fragment)
+
+
+def test_cli_fit_bad_files_are_one_line(tmp_path: Path) -> None:
+    assert_one_line_error(run("fit", str(tmp_path / "missing.dat"), "-o", str(tmp_path / "o.tir")), "missing.dat")
+    bad = tmp_path / "bad.dat"
+    bad.write_text("title\nET\tSA\tFZ\tFY\ns\tdeg\tkgf\tN\n0\t1\t2\t3\n")
+    assert_one_line_error(run("fit", str(bad), "-o", str(tmp_path / "o.tir")), "bad.dat: channel FZ")
+
+
+def test_cli_fit_help_has_an_example() -> None:
+    result = run("fit", "--help")
+    assert result.returncode == 0 and "example" in result.stdout and "--report" in result.stdout
+
+
+def test_api_progress_report_and_tir_round_trip(tmp_path: Path) -> None:
+    events = []
+    result = run_fit(fit.condition(small_run()), stages=["fy0"], fixed=["PCY1"], bounds={"PDY1": (0.5, 2.0)},
+                     loss="soft_l1", progress=events.append)
+    assert [e.event for e in events][0] == "start" and events[-1].event == "done"
+    assert all(isinstance(e, Progress) for e in events) and any(e.event == "iteration" for e in events)
+    outcome = result.stages[0]
+    assert "PCY1" not in outcome.fitted and ("PCY1", "fixed by the user") in outcome.kept
+    assert any("pressure2" in why for _, why in outcome.kept)
+    assert 0.5 <= result.tyre.params["PDY1"] <= 2.0
+    assert result.tyre.params["PCY1"] == tyrekit.Tyre.defaults().params["PCY1"]
+    metric = result.report.metric("fy0")
+    assert metric.rms_percent_of_peak < 2.0 and metric.r2 > 0.99 and 0 < metric.total_error < 0.05
+    assert result.write_tir(tmp_path / "f.tir") == 0.0
+    again = tyrekit.read_tir(tmp_path / "f.tir")
+    assert all(again.params[k] == result.tyre.params[k] for k in outcome.fitted)
+
+
+def test_api_errors() -> None:
+    data = fit.condition(small_run())
+    with pytest.raises(FitError, match="unknown loss"):
+        run_fit(data, loss="l3")
+    with pytest.raises(FitError, match="bounds of PDY1"):
+        run_fit(data, bounds={"PDY1": (2.0, 1.0)})
+    result = run_fit(data, stages=["fx0", "my"])
+    assert "fewer than" in result.stages[0].skipped or "no" in result.stages[0].skipped
