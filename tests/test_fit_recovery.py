@@ -3,7 +3,6 @@ slow drift, fitted from generic start values, gives curves within 1 % of the pea
 
 from __future__ import annotations
 
-import math
 from typing import Dict, Sequence
 
 import numpy as np

@@ -2,8 +2,9 @@
 
 >>> from tyrekit import fit                                          # doctest: +SKIP
 >>> data = fit.condition(fit.read_measurements("B1320run21.dat"))   # doctest: +SKIP
->>> result = fit.fit(data)                                           # doctest: +SKIP
->>> result.tyre.write_tir("fitted.tir"); print(result.report.to_text())  # doctest: +SKIP
+>>> result = fit.fit(data, progress=print)                           # doctest: +SKIP
+>>> result.write_tir("fitted.tir"); print(result.report.to_text())  # doctest: +SKIP
+>>> fit.write_pdf(result, "report.pdf")                              # doctest: +SKIP
 
 Needs the optional dependencies scipy and matplotlib: ``python -m pip install "tyrekit[fit]"``.
 """
@@ -11,6 +12,7 @@ Needs the optional dependencies scipy and matplotlib: ``python -m pip install "t
 from __future__ import annotations
 
 from tyrekit.fit.condition import Tolerances, bin_average, condition, find_levels, label
+from tyrekit.fit.fitter import FitError, FitResult, Progress, StageOutcome, fit, fit_files
 from tyrekit.fit.data import (
     CHANNELS,
     Dataset,
@@ -22,15 +24,32 @@ from tyrekit.fit.data import (
     read_ttc_mat,
     read_tydex,
 )
+from tyrekit.fit.report import FitReport, StageMetrics, figures, write_pdf
+from tyrekit.fit.stages import BOUNDS, CONSTRAINTS, STAGE_NAMES, STAGES, Stage
+from tyrekit.fit.synthetic import synthetic_run
 
 __all__ = [
+    "BOUNDS",
     "CHANNELS",
+    "CONSTRAINTS",
     "Dataset",
     "DataError",
+    "FitError",
+    "FitReport",
+    "FitResult",
+    "Progress",
+    "STAGES",
+    "STAGE_NAMES",
+    "Stage",
+    "StageMetrics",
+    "StageOutcome",
     "Tolerances",
     "bin_average",
     "condition",
+    "figures",
     "find_levels",
+    "fit",
+    "fit_files",
     "label",
     "read_csv",
     "read_many",
@@ -38,4 +57,6 @@ __all__ = [
     "read_ttc_dat",
     "read_ttc_mat",
     "read_tydex",
+    "synthetic_run",
+    "write_pdf",
 ]
