@@ -16,6 +16,7 @@ import numpy.typing as npt
 
 from tyrekit import _core
 from tyrekit._core import TirError
+from tyrekit.cli_seed import add_seed_commands
 from tyrekit.figures import ALPHA_RANGE_DEG, KAPPA_RANGE, key_figures
 from tyrekit.tyre import Tyre, read_tir
 
@@ -95,6 +96,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     info.add_argument("tir", metavar="TIR", help="tyre property file (.tir)")
     info.set_defaults(run=run_info)
+    add_seed_commands(commands)
     return parser
 
 

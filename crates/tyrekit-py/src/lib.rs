@@ -20,6 +20,8 @@ use tyrekit_core::tir::{read_tir, parse_tir, write_tir, TirError as CoreTirError
 use tyrekit_core::tyre::{FileFormat, Tyre};
 use tyrekit_core::units::UnitKind;
 
+mod seed_models;
+
 pyo3::create_exception!(
     tyrekit,
     TirError,
@@ -418,7 +420,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         .map(|r| (r.name, r.section, r.default, unit_name(r.unit), r.used, r.meaning).into_pyobject(py))
         .collect::<PyResult<Vec<_>>>()?;
     m.add("PARAMETERS", PyTuple::new(py, rows)?)?;
-    Ok(())
+    seed_models::register(m)
+
 }
 
 #[cfg(test)]
