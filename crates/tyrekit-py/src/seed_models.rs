@@ -262,7 +262,7 @@ fn cosine_coefficients(
 /// The reference of a similarity model: the seed's Magic Formula curves or an MF tyre.
 #[derive(Debug, Clone)]
 enum Model {
-    Seed(Similarity<SeedTyre>),
+    Seed(Box<Similarity<SeedTyre>>),
     Mf(Box<Similarity<MfReference>>),
 }
 
@@ -313,7 +313,7 @@ impl PySimilarity {
         let t = Table41 { fz0, a0, b, r_e, cy, ey, cz, ez, cx, ex, mu_y0, mu_x0, c };
         let tyre = t.tyre().map_err(|e| param_error(&e))?;
         let model = Similarity::new(tyre, t.moment_terms(), opts).map_err(|e| param_error(&e))?;
-        Ok(PySimilarity { inner: Model::Seed(model) })
+        Ok(PySimilarity { inner: Model::Seed(Box::new(model)) })
     }
 
     /// An MF tyre as the reference at FNOMIN and speed `vx` [m/s], with the aligning-torque terms of (4.32).
@@ -353,7 +353,7 @@ impl PySimilarity {
     fn exercise_4_1() -> PyResult<(PySimilarity, (f64, f64, f64, f64), (f64, f64, f64), [f64; 4])> {
         let x = exercise_4_1().map_err(|e| param_error(&e))?;
         Ok((
-            PySimilarity { inner: Model::Seed(x.model) },
+            PySimilarity { inner: Model::Seed(Box::new(x.model)) },
             (x.part1.fz, x.part1.mu_y, x.part1.gamma, x.part1_fx),
             (x.part2.fz, x.part2.mu_y, x.part2.gamma),
             x.part2_alphas,
@@ -368,7 +368,7 @@ impl PySimilarity {
         let x = exercise_4_2().map_err(|e| param_error(&e))?;
         let bcde = |k: &Curve| [k.b, k.c, k.d, k.e];
         Ok((
-            PySimilarity { inner: Model::Seed(x.model) },
+            PySimilarity { inner: Model::Seed(Box::new(x.model)) },
             [bcde(&x.fx), bcde(&x.fy), bcde(&x.mz)],
             x.loads,
             x.combined_load,
