@@ -19,7 +19,8 @@ from tyrekit import _core
 from tyrekit._arrays import Array, columns, flat
 
 PEAK_BRANCHES: Tuple[str, ...] = _core.PEAK_BRANCHES
-"""Values of ``branch`` in :func:`sine_coefficients`: "peaked" (C >= 1) and "monotonic" (C <= 1), the signs of (4.52)."""
+"""Values of ``branch`` in :func:`sine_coefficients`: "peaked" (C >= 1) and "monotonic" (C <= 1), the signs of
+(4.52)."""
 
 
 class Coefficients(NamedTuple):
