@@ -168,7 +168,9 @@ class Tyre:
         """Steady-state Magic Formula 6.1.2 forces and moments (Pacejka 2012, section 4.3.2, (4.E1)-(4.E78)).
 
         Inputs are broadcast against each other with numpy rules; scalar inputs give 0-d outputs.
-        ISO-W (TYDEX W) contact-point axes, SI units.
+        ISO-W (TYDEX W) contact-point axes, SI units. A point with a NaN or infinite input gets NaN in every
+        output (the other points are unaffected); a negative load is lift-off (forces and moments vanish);
+        V_x = 0 and huge slips give finite outputs.
 
         Parameters
         ----------

@@ -1,7 +1,7 @@
 //! One operating point to [`Output`], and the batch loop over slices.
 
 use super::aligning::{self, Forces};
-use super::inputs::{has_nan, prepare};
+use super::inputs::{is_operating_point, prepare};
 use super::ply_conicity::Effective;
 use super::turn_slip::Zeta;
 use super::variant::{Forms, Options};
@@ -77,8 +77,12 @@ impl Model {
     }
 
     /// Evaluate one operating point.
+    ///
+    /// Every input must be a finite number: a NaN or infinite input makes every output of that point NaN (and
+    /// only of that point in a batch). A negative load is lift-off (treated as 0: forces and moments vanish);
+    /// V_x = 0 and huge slips give finite outputs (with limit checks, slips are clipped to the file's ranges).
     pub fn evaluate(&self, input: &Input) -> Output {
-        if has_nan(input) {
+        if !is_operating_point(input) {
             return Output::nan();
         }
         let pt = prepare(self, input);

@@ -56,11 +56,12 @@ pub(crate) struct Point {
     pub lmuy_prime: f64,
 }
 
-/// Whether any input is NaN: such a point evaluates to all-NaN outputs.
-pub(crate) fn has_nan(input: &Input) -> bool {
+/// Whether any input is not a finite number (NaN or infinite): such a point is no operating point, and
+/// evaluates to all-NaN outputs.
+pub(crate) fn is_operating_point(input: &Input) -> bool {
     [input.fz, input.kappa, input.alpha, input.gamma, input.phit, input.vx, input.p, input.omega.unwrap_or(0.0)]
         .iter()
-        .any(|v| v.is_nan())
+        .all(|v| v.is_finite())
 }
 
 /// Process the inputs of one point (NOTES.md section 5.1) and work out (4.E1)-(4.E8).

@@ -302,15 +302,20 @@ fn bad_inputs_give_nan_or_documented_values_for_that_point_only() {
         let m = Model::new(reference_like(), opts).unwrap();
         for input in [
             point(f64::INFINITY, 0.1, 0.1, 0.0),
+            point(f64::NEG_INFINITY, 0.1, 0.1, 0.0),
             point(4000.0, f64::INFINITY, 0.1, 0.0),
+            Input { vx: f64::NEG_INFINITY, ..point(4000.0, 0.1, 0.1, 0.0) },
+            Input { omega: Some(f64::INFINITY), ..point(4000.0, 0.1, 0.1, 0.0) },
+        ] {
+            assert!(m.evaluate(&input).to_array().iter().all(|v| v.is_nan()), "{opts:?} {input:?}");
+        }
+        for input in [
             point(4000.0, 1e12, -1e12, 1e3),
-            point(4000.0, 0.1, 0.1, 0.0),
             Input { vx: 0.0, ..point(4000.0, 0.1, 0.1, 0.0) },
             Input { vx: -10.0, ..point(4000.0, 0.1, 0.1, 0.0) },
-            Input { vx: f64::NEG_INFINITY, ..point(4000.0, 0.1, 0.1, 0.0) },
         ] {
-            let o = m.evaluate(&input); // must not panic
-            assert_eq!(o.fz, input.fz.max(0.0));
+            let o = m.evaluate(&input);
+            assert!(o.fx.is_finite() && o.fy.is_finite() && o.mz.is_finite() && o.my.is_finite(), "{opts:?} {input:?}");
         }
         let standstill = m.evaluate(&Input { vx: 0.0, ..point(4000.0, 0.1, 0.1, 0.0) });
         assert!(standstill.fx.is_finite() && standstill.fy.is_finite() && standstill.mz.is_finite(), "{opts:?}");
