@@ -232,8 +232,8 @@ def run_info(args: argparse.Namespace) -> int:
     lines = [
         f"file            {args.tir}",
         f"format          {tyre.format} (PROPERTY_FILE_FORMAT {tyre.text('PROPERTY_FILE_FORMAT')}, "
-        f"FILE_VERSION {params['FILE_VERSION']:g})",
-        f"FITTYP          {params['FITTYP']:g}",
+        f"FILE_VERSION {tyre.given_value('FILE_VERSION')})",
+        f"FITTYP          {tyre.given_value('FITTYP')}",
         f"TYRESIDE        {tyre.text('TYRESIDE')}",
         f"FNOMIN          {params['FNOMIN']:g} N",
         f"R0              {params['UNLOADED_RADIUS']:g} m",

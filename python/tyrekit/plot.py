@@ -517,7 +517,7 @@ def _identity_panel(ax: Axes, tyre: Tyre) -> None:
     params = tyre.params
     defaulted = ", ".join(tyre.defaulted) or "none"
     lines = [
-        f"format {tyre.format}, FITTYP {params['FITTYP']:g}",
+        f"format {tyre.format}, FITTYP {tyre.given_value('FITTYP')}",
         f"PROPERTY_FILE_FORMAT {tyre.text('PROPERTY_FILE_FORMAT')}",
         f"TYRESIDE {tyre.text('TYRESIDE')}",
         f"FNOMIN {params['FNOMIN']:g} N, R0 {params['UNLOADED_RADIUS'] * 1e3:.1f} mm",

@@ -124,6 +124,15 @@ class Tyre:
         return tuple(self._core.defaulted)
 
     @property
+    def given(self) -> Tuple[str, ...]:
+        """Names of the parameters the file itself gave."""
+        return tuple(self._core.given)
+
+    def given_value(self, name: str) -> str:
+        """The file's value of parameter ``name`` as text (``%g``), or "absent" if the file lacks it."""
+        return f"{self.params[name]:g}" if name.upper() in self.given else "absent"
+
+    @property
     def warnings(self) -> Tuple[str, ...]:
         """Non-fatal findings of the reader, each naming its line."""
         return tuple(self._core.warnings)

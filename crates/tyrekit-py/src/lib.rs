@@ -256,6 +256,12 @@ impl PyTyre {
         self.inner.defaulted.clone()
     }
 
+    /// Keys of the parameters the file itself gave.
+    #[getter]
+    fn given(&self) -> Vec<&'static str> {
+        self.inner.given.clone()
+    }
+
     /// Non-fatal findings of the reader, each naming its line.
     #[getter]
     fn warnings(&self) -> Vec<String> {
