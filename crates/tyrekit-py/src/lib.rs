@@ -332,9 +332,9 @@ impl PyTyre {
             omega: omega_slice,
         };
         let n = batch.fz.len();
-        let threads = threads.unwrap_or_else(|| {
-            let cores = std::thread::available_parallelism().map_or(1, |c| c.get());
-            cores.min(n / POINTS_PER_THREAD).max(1)
+        let threads = threads.unwrap_or_else(|| match n / POINTS_PER_THREAD {
+            0 | 1 => 1, // asking the system for its cores costs more than a small batch
+            most => std::thread::available_parallelism().map_or(1, |c| c.get()).min(most),
         });
         let rows = py
             .detach(|| {
