@@ -20,7 +20,8 @@ Array = npt.NDArray[np.float64]
 class SteadyState:
     """Steady-state forces, moments and extras, ISO-W (TYDEX W) contact-point axes, SI units.
 
-    Every attribute is a float64 array shaped like the broadcast inputs (0-d for scalar inputs).
+    Every attribute is a float64 array shaped like the broadcast inputs; scalar inputs give numpy float64
+    scalars (shape ()), as numpy's own functions do.
     The order of the attributes is :data:`tyrekit.OUTPUT_NAMES` (MFeval's output order without iKya).
     A point whose inputs are not numbers gives NaN in every output of that point only.
     """
@@ -86,9 +87,10 @@ class SteadyState:
 
     @classmethod
     def from_table(cls, table: Array, shape: Tuple[int, ...]) -> SteadyState:
-        """Build from an (N, 29) table in :data:`OUTPUT_NAMES` order; each output is a view of a column, shaped."""
+        """Build from an (N, 29) table in :data:`OUTPUT_NAMES` order; each output is a view of a column, shaped
+        (a numpy scalar for shape ())."""
         columns = np.asarray(table, dtype=np.float64).T.reshape((len(_core.OUTPUT_NAMES),) + tuple(shape))
-        return cls(*(columns[i, ...] for i in range(len(_core.OUTPUT_NAMES))))
+        return cls(*columns)
 
     @property
     def names(self) -> Tuple[str, ...]:

@@ -223,9 +223,14 @@ class Tyre:
         vx = params["LONGVL"] if vx is None else vx
         p = params["INFLPRES"] if p is None else p
         given = [fz, kappa, alpha, gamma, phit, vx, p] + ([] if omega is None else [omega])
-        arrays = np.broadcast_arrays(*(np.asarray(a, dtype=np.float64) for a in given))
-        shape = arrays[0].shape
-        flat = [np.ascontiguousarray(a.ravel(), dtype=np.float64) for a in arrays]
+        if all(isinstance(a, (int, float)) for a in given):
+            row = np.array(given, dtype=np.float64)  # one point: no broadcasting to do
+            shape: Tuple[int, ...] = ()
+            flat = [row[i : i + 1] for i in range(len(given))]
+        else:
+            arrays = np.broadcast_arrays(*(np.asarray(a, dtype=np.float64) for a in given))
+            shape = arrays[0].shape
+            flat = [np.ascontiguousarray(a.ravel(), dtype=np.float64) for a in arrays]
         table = self._evaluate(
             *flat[:7],
             omega=flat[7] if omega is not None else None,
