@@ -1,7 +1,9 @@
 //! tyrekit-core: the semi-empirical tyre models of Pacejka, *Tire and Vehicle Dynamics* (3rd ed.), chapter 4.
 //!
 //! Pure Rust with no Python dependency, so that C, WASM and FMU callers get the same numbers as Python.
-//! Axes are ISO-W (TYDEX W-axis, contact point), units SI, throughout.
+//! Axes are ISO-W (TYDEX W-axis, contact point), units SI, throughout. Units are written in brackets after each
+//! quantity, `[N m]`, which rustdoc would otherwise take for links.
+#![allow(rustdoc::broken_intra_doc_links)]
 
 pub mod curve;
 pub mod mf;
