@@ -13,7 +13,7 @@ import contextlib
 import math
 import os
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable, ContextManager, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
@@ -22,7 +22,7 @@ from tyrekit import _core
 from tyrekit.fit.condition import condition_groups
 from tyrekit.fit.data import Array, Dataset
 from tyrekit.fit.report import FitReport, stage_metrics
-from tyrekit.fit.stages import BOUNDS, CONSTRAINTS, NEEDS, STAGE_NAMES, STAGES, Levels, Stage
+from tyrekit.fit.stages import BOUNDS, CONSTRAINTS, NEEDS, REFITS, STAGE_NAMES, STAGES, Levels, Stage, stage
 from tyrekit.fit.start import generic_start, seeds_for, set_ranges
 from tyrekit.tyre import PARAMETERS, PathLike, Tyre, parse_tir, read_tir
 
@@ -200,7 +200,8 @@ def fit(
     start : starting tyre; its values are the start of every fitted parameter and the value of every other
         one (FNOMIN, R0, ...). Default: :func:`tyrekit.fit.start.generic_start` of the data, with each stage's
         seeds read from the curves (peak, slope, asymptote per load step).
-    stages : names of the stages to run (:data:`tyrekit.fit.stages.STAGE_NAMES`); run in the fixed order.
+    stages : names of the stages to run (:data:`tyrekit.fit.stages.STAGE_NAMES`); run in the fixed order, and
+        a stage listed in :data:`tyrekit.fit.stages.REFITS` fitted again after the later stage it depends on.
     fixed : .tir keys never fitted.
     bounds : (low, high) per .tir key, replacing :data:`tyrekit.fit.stages.BOUNDS` for those keys.
     loss : ``least_squares`` loss: "linear" (least squares) or a robust one ("soft_l1", "huber", ...).
@@ -241,6 +242,14 @@ def fit(
             continue
         outcomes.append(_run_stage(least_squares, st, tyre, dataset, start is None, fixed_set, all_bounds, loss,
                                    progress, f_scale, max_samples, max_iterations, alpha_pure, kappa_pure))
+        if outcomes[-1].skipped:
+            continue
+        for name in REFITS.get(st.name, ()):
+            done = next((i for i, o in enumerate(outcomes) if o.stage == name and not o.skipped), None)
+            if done is not None:
+                again = _run_stage(least_squares, stage(name), tyre, dataset, False, fixed_set, all_bounds, loss,
+                                   progress, f_scale, max_samples, max_iterations, alpha_pure, kappa_pure)
+                outcomes[done] = _refitted(outcomes[done], again, st.name)
     metrics = tuple(m for st in STAGES if st.name in wanted
                     for m in stage_metrics(st, dataset, domain_mask(dataset, st.domain, alpha_pure, kappa_pure),
                                            lambda d, c: _outputs(tyre, d, (c,))[0]))
@@ -265,6 +274,14 @@ def check_options(stages: Sequence[str], fixed: Sequence[str] = (),
     if loss not in LOSSES:
         raise FitError(f"unknown loss {loss!r}; losses: {', '.join(LOSSES)}")
     return tuple(stages)
+
+
+def _refitted(first: StageOutcome, again: StageOutcome, after: str) -> StageOutcome:
+    """The outcome of a stage fitted again after stage ``after`` (see :data:`tyrekit.fit.stages.REFITS`): the
+    first start cost, the last end cost and status, the iterations, evaluations and time of both fits."""
+    return replace(first, iterations=first.iterations + again.iterations, nfev=first.nfev + again.nfev,
+                   cost_end=again.cost_end, seconds=first.seconds + again.seconds,
+                   message=f"{again.message} (refitted after {after})")
 
 
 def _skip(st: Stage, samples: int, why: str) -> StageOutcome:

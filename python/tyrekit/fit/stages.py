@@ -1,7 +1,8 @@
 """The fitting stages, their parameter groups, and every physical constraint in one place.
 
 The stages run in the order MF-Tool and OptimumTire use: Fx0 -> Fy0 -> Mz0 -> Fx combined -> Fy combined ->
-Mz combined -> Mx -> My; each fits its group with the groups of earlier stages fixed. A parameter whose effect
+Mz combined -> Mx -> My; each fits its group with the groups of earlier stages fixed, and Mz0 is fitted once
+more after Mz combined (see :data:`REFITS`). A parameter whose effect
 the data cannot show (a pressure term without pressure steps, a camber term without camber steps, a
 load-squared term with fewer than three loads) is left at its start value, and the report says so.
 """
@@ -65,6 +66,12 @@ STAGES: Tuple[Stage, ...] = (
 Besselink load/force interaction terms, keep their start values unless given a start file that sets them)."""
 
 STAGE_NAMES: Tuple[str, ...] = tuple(s.name for s in STAGES)
+
+REFITS: Dict[str, Tuple[str, ...]] = {"mz": ("mz0",)}
+"""Per stage: the earlier stages fitted once more after it, from the values reached. The M_z of the model,
+-t F'_y + M_zr + s F_x (4.E71), keeps s F_x in pure side slip: at kappa = 0 the slip kappa_x = S_Hx (4.E10), so
+F_x = G_xalpha F_x0 (4.E50, 4.E9) is not zero while S_Hx or S_Vx is not. The mz0 stage runs before the mz stage
+fits the arm s (SSZ1..SSZ4, 4.E76), so its M_z0 terms take up s F_x; refitted once s is known, they do not."""
 
 
 def stage(name: str) -> Stage:
