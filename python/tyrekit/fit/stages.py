@@ -105,7 +105,8 @@ BOUNDS: Dict[str, Tuple[float, float]] = {
 
 NEEDS: Dict[str, Tuple[str, ...]] = {}
 """What variation in the data a parameter needs to be identified: "load2"/"load3" (two or three load
-steps), "camber2"/"camber3", "pressure2"/"pressure3", "speed2"/"speed3". Keys not listed need nothing."""
+steps), "camber2"/"camber3", "pressure2"/"pressure3", "speed2"/"speed3", "camber_signs2" (camber steps on both
+sides of zero, which tell a |gamma| term from a gamma term). Keys not listed need nothing."""
 
 
 def _need(requirement: Tuple[str, ...], names: str) -> None:
@@ -119,6 +120,7 @@ _need(("load3",), "PEX3 PKX3 PKY4 QBZ3 QEZ3")
 _need(("camber2",), "PEY4 PKY6 PKY7 PVY3 PVY4 PPY5 QBZ4 QDZ3 QDZ8 QDZ9 QEZ5 QHZ3 QHZ4 PPZ2 RVY3 SSZ3 SSZ4 "
                     "QSX2 QSX14 PPMX1")
 _need(("camber3",), "PDX3 PEY5 PKY3 PKY5 PDY3 QBZ5 QDZ4 QDZ10 QDZ11 RBX3 RBY4 QSX12 QSY5 QSY6")
+_need(("camber_signs2",), "QBZ5")  # B_t (4.E40): QBZ5 |gamma| is QBZ4 gamma while no camber step is negative
 _need(("pressure2",), "PPX1 PPX3 PPY1 PPY2 PPY3 PPY5 PPZ1 PPZ2 PPMX1 QSY8")
 _need(("pressure3",), "PPX2 PPX4 PPY4")
 _need(("speed2",), "QSY3")
@@ -139,9 +141,10 @@ class Levels:
     """Number of speed steps."""
 
     def count(self, what: str) -> int:
-        """Number of steps of "load", "camber", "pressure" or "speed"."""
+        """Number of steps of "load", "camber", "pressure" or "speed", or of signs of the camber steps
+        ("camber_signs")."""
         return {"load": len(self.dfz), "camber": len(self.gamma), "pressure": self.pressure,
-                "speed": self.speed}[what]
+                "speed": self.speed, "camber_signs": len(np.unique(np.sign(self.gamma[self.gamma != 0])))}[what]
 
     def missing(self, key: str) -> Tuple[str, ...]:
         """The requirements of ``key`` (see :data:`NEEDS`) the levels do not meet, e.g. ("pressure2",)."""
