@@ -82,4 +82,8 @@ def test_recovers_combined_slip() -> None:
     grid.update({k: v[..., None] for k, v in grid.items() if k in ("fz", "gamma", "p")})
     errors = {c: worst_error(truth, result.tyre, c, grid) for c in ("fx", "fy", "mz")}
     assert max(errors["fx"], errors["fy"]) < TOLERANCE, errors
-    assert errors["mz"] < 2 * TOLERANCE, errors  # combined M_z: SSZ1..4 cannot take up all of F_y0's misfit
+    # combined M_z (1.12 %): an M_z0 fit of these data started at the truth, every other parameter true, still ends
+    # at 1.02 % (1.17 % with the drift alone, 0.64 % with the noise alone): the drift, not the fitter, sets this floor
+    assert errors["mz"] < 1.2 * TOLERANCE, errors
+    mz0 = next(s for s in result.stages if s.stage == "mz0")
+    assert "refitted after mz" in mz0.message and ("QBZ5", "data lack camber_signs2") in mz0.kept
