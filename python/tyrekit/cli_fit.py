@@ -18,7 +18,8 @@ data files: Calspan TTC run files (.dat ASCII with name and unit lines, .mat MAT
 conditioning: samples are labelled with their nominal load, camber, pressure and speed; samples off every
   level, within --settle seconds of a change, or in the warm-up (--warmup seconds, --warmup-blocks blocks)
   are dropped; --downsample N keeps every N-th.
-stages (fitted in this order): fx0 fy0 mz0 fx fy mz mx my; a stage without data for it is skipped.
+stages (fitted in this order): fx0 fy0 mz0 fx fy mz (then mz0 again) mx my; a stage without data for it
+  is skipped.
 
 example:
   tyrekit fit B1654run21.dat B1654run41.dat -o fitted.tir --report report.pdf

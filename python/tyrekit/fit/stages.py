@@ -2,9 +2,9 @@
 
 The stages run in the order MF-Tool and OptimumTire use: Fx0 -> Fy0 -> Mz0 -> Fx combined -> Fy combined ->
 Mz combined -> Mx -> My; each fits its group with the groups of earlier stages fixed, and Mz0 is fitted once
-more after Mz combined (see :data:`REFITS`). A parameter whose effect
-the data cannot show (a pressure term without pressure steps, a camber term without camber steps, a
-load-squared term with fewer than three loads) is left at its start value, and the report says so.
+more after Mz combined (see :data:`REFITS`). A parameter whose effect the data cannot show (a pressure term
+without pressure steps, a camber term without camber steps, a load-squared term with fewer than three loads)
+is left at its start value, and the report says so.
 """
 
 from __future__ import annotations
@@ -120,7 +120,7 @@ _need(("load3",), "PEX3 PKX3 PKY4 QBZ3 QEZ3")
 _need(("camber2",), "PEY4 PKY6 PKY7 PVY3 PVY4 PPY5 QBZ4 QDZ3 QDZ8 QDZ9 QEZ5 QHZ3 QHZ4 PPZ2 RVY3 SSZ3 SSZ4 "
                     "QSX2 QSX14 PPMX1")
 _need(("camber3",), "PDX3 PEY5 PKY3 PKY5 PDY3 QBZ5 QDZ4 QDZ10 QDZ11 RBX3 RBY4 QSX12 QSY5 QSY6")
-_need(("camber_signs2",), "QBZ5")  # B_t (4.E40): QBZ5 |gamma| is QBZ4 gamma while no camber step is negative
+_need(("camber_signs2",), "QBZ5")  # B_t (4.E40): QBZ5 |gamma| is QBZ4 gamma while all cambers have one sign
 _need(("pressure2",), "PPX1 PPX3 PPY1 PPY2 PPY3 PPY5 PPZ1 PPZ2 PPMX1 QSY8")
 _need(("pressure3",), "PPX2 PPX4 PPY4")
 _need(("speed2",), "QSY3")
