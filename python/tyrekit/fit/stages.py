@@ -1,9 +1,10 @@
 """The fitting stages, their parameter groups, and every physical constraint in one place.
 
 The stages run in the order MF-Tool and OptimumTire use: Fx0 -> Fy0 -> Mz0 -> Fx combined -> Fy combined ->
-Mz combined -> Mx -> My; each fits its group with the groups of earlier stages fixed. A parameter whose effect
-the data cannot show (a pressure term without pressure steps, a camber term without camber steps, a
-load-squared term with fewer than three loads) is left at its start value, and the report says so.
+Mz combined -> Mx -> My; each fits its group with the groups of earlier stages fixed, and Mz0 is fitted once
+more after Mz combined (see :data:`REFITS`). A parameter whose effect the data cannot show (a pressure term
+without pressure steps, a camber term without camber steps, a load-squared term with fewer than three loads)
+is left at its start value, and the report says so.
 """
 
 from __future__ import annotations
@@ -66,6 +67,12 @@ Besselink load/force interaction terms, keep their start values unless given a s
 
 STAGE_NAMES: Tuple[str, ...] = tuple(s.name for s in STAGES)
 
+REFITS: Dict[str, Tuple[str, ...]] = {"mz": ("mz0",)}
+"""Per stage: the earlier stages fitted once more after it, from the values reached. The M_z of the model,
+-t F'_y + M_zr + s F_x (4.E71), keeps s F_x in pure side slip: at kappa = 0 the slip kappa_x = S_Hx (4.E10), so
+F_x = G_xalpha F_x0 (4.E50, 4.E9) is not zero while S_Hx or S_Vx is not. The mz0 stage runs before the mz stage
+fits the arm s (SSZ1..SSZ4, 4.E76), so its M_z0 terms take up s F_x; refitted once s is known, they do not."""
+
 
 def stage(name: str) -> Stage:
     """The stage called ``name``; ValueError listing the names otherwise."""
@@ -98,7 +105,8 @@ BOUNDS: Dict[str, Tuple[float, float]] = {
 
 NEEDS: Dict[str, Tuple[str, ...]] = {}
 """What variation in the data a parameter needs to be identified: "load2"/"load3" (two or three load
-steps), "camber2"/"camber3", "pressure2"/"pressure3", "speed2"/"speed3". Keys not listed need nothing."""
+steps), "camber2"/"camber3", "pressure2"/"pressure3", "speed2"/"speed3", "camber_signs2" (camber steps on both
+sides of zero, which tell a |gamma| term from a gamma term). Keys not listed need nothing."""
 
 
 def _need(requirement: Tuple[str, ...], names: str) -> None:
@@ -112,6 +120,7 @@ _need(("load3",), "PEX3 PKX3 PKY4 QBZ3 QEZ3")
 _need(("camber2",), "PEY4 PKY6 PKY7 PVY3 PVY4 PPY5 QBZ4 QDZ3 QDZ8 QDZ9 QEZ5 QHZ3 QHZ4 PPZ2 RVY3 SSZ3 SSZ4 "
                     "QSX2 QSX14 PPMX1")
 _need(("camber3",), "PDX3 PEY5 PKY3 PKY5 PDY3 QBZ5 QDZ4 QDZ10 QDZ11 RBX3 RBY4 QSX12 QSY5 QSY6")
+_need(("camber_signs2",), "QBZ5")  # B_t (4.E40): QBZ5 |gamma| is QBZ4 gamma while all cambers have one sign
 _need(("pressure2",), "PPX1 PPX3 PPY1 PPY2 PPY3 PPY5 PPZ1 PPZ2 PPMX1 QSY8")
 _need(("pressure3",), "PPX2 PPX4 PPY4")
 _need(("speed2",), "QSY3")
@@ -132,9 +141,10 @@ class Levels:
     """Number of speed steps."""
 
     def count(self, what: str) -> int:
-        """Number of steps of "load", "camber", "pressure" or "speed"."""
+        """Number of steps of "load", "camber", "pressure" or "speed", or of signs of the camber steps
+        ("camber_signs")."""
         return {"load": len(self.dfz), "camber": len(self.gamma), "pressure": self.pressure,
-                "speed": self.speed}[what]
+                "speed": self.speed, "camber_signs": len(np.unique(np.sign(self.gamma[self.gamma != 0])))}[what]
 
     def missing(self, key: str) -> Tuple[str, ...]:
         """The requirements of ``key`` (see :data:`NEEDS`) the levels do not meet, e.g. ("pressure2",)."""
