@@ -50,7 +50,7 @@ STAGES: Tuple[Stage, ...] = (
           _keys("PCY", "1") + _keys("PDY", "1 2 3") + _keys("PEY", "1 2 3 4 5") + _keys("PKY", "1 2 3 4 5 6 7")
           + _keys("PHY", "1 2") + _keys("PVY", "1 2 3 4") + _keys("PPY", "1 2 3 4 5")),
     Stage("mz0", "Mz, pure side slip", "mz", "pure_lat", "alpha",
-          _keys("QBZ", "1 2 3 4 5 9 10") + _keys("QCZ", "1") + _keys("QDZ", "1 2 3 4 6 7 8 9 10 11")
+          _keys("QBZ", "1 2 3 4 5 10") + _keys("QCZ", "1") + _keys("QDZ", "1 2 3 4 6 7 8 9 10 11")
           + _keys("QEZ", "1 2 3 4 5") + _keys("QHZ", "1 2 3 4") + _keys("PPZ", "1 2")),
     Stage("fx", "Fx, combined slip", "fx", "combined", "kappa",
           _keys("RBX", "1 2 3") + _keys("RCX", "1") + _keys("REX", "1 2") + _keys("RHX", "1")),
@@ -62,7 +62,11 @@ STAGES: Tuple[Stage, ...] = (
           _keys("QSX", "1 2 3 12 13 14") + ("PPMX1",)),
     Stage("my", "My, rolling resistance", "my", "all", "kappa", _keys("QSY", "1 2 3 4 5 6 7 8")),
 )
-"""Every stage, in fitting order. Mx fits the terms a steady-state sweep identifies (QSX4..QSX11, the
+"""Every stage, in fitting order. Mz0 fits the decay of the residual torque, B_r = (q_Bz9 lambda_Ky/lambda_muy*
++ q_Bz10 B_y C_y) zeta_6 (4.E45), by QBZ10 alone: the two terms differ only through the load and camber
+dependence of B_y C_y, which side-slip sweeps do not resolve, and QBZ9 left free ran to a bound (0, or 100 with
+M_z off by 7 % of its peak); QBZ9 keeps its start value, 0 in the generic start (the preferred q_Bz9 = 0 of
+(4.E45)). Mx fits the terms a steady-state sweep identifies (QSX4..QSX11, the
 Besselink load/force interaction terms, keep their start values unless given a start file that sets them)."""
 
 STAGE_NAMES: Tuple[str, ...] = tuple(s.name for s in STAGES)
@@ -93,7 +97,7 @@ BOUNDS: Dict[str, Tuple[float, float]] = {
     # slip stiffnesses: K_xkappa > 0; K_yalpha < 0 in ISO-W with a positive, bounded load of its peak
     "PKX1": (0.0, 300.0), "PKY1": (-300.0, 0.0), "PKY2": (0.05, 20.0), "PKY4": (0.5, 3.0),
     # stiffness factors B > 0
-    "QBZ1": (0.0, 100.0), "QBZ9": (0.0, 100.0), "RBX1": (0.0, 200.0), "RBY1": (0.0, 200.0),
+    "QBZ1": (0.0, 100.0), "RBX1": (0.0, 200.0), "RBY1": (0.0, 200.0),
     "RBX2": (-200.0, 200.0), "RBY2": (-200.0, 200.0),
     # kappa-induced side force S_Vykappa = D sin(r_Vy5 arctan(r_Vy6 kappa)) (4.E66) keeps one sign on each side of
     # kappa = 0 only for |r_Vy5| <= 2; beyond, it oscillates near the origin where data are sparse
