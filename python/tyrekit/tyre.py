@@ -207,7 +207,7 @@ class Tyre:
             :meth:`straight_running`) or "effective-mirrored" (the same for the tyre mounted on the other side of
             the car than it was measured on: gamma_con changes sign; see :func:`mirrored_on`).
         omega : wheel spin rate [rad/s]; default estimated from the rolling speed V_x + kappa |V_x| = R_e omega.
-        threads : threads to evaluate on; default all cores for large batches (20 000 points a thread or more),
+        threads : threads to evaluate on; default all cores for large batches (2 000 points a thread or more),
             one otherwise. Every point is evaluated on its own, so the answers do not depend on it.
 
         Returns

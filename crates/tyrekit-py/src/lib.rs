@@ -31,7 +31,7 @@ pyo3::create_exception!(
 
 /// Fewest points per thread when `evaluate` chooses the number of threads (a thread costs some 20 us to start,
 /// a point about 1 us).
-const POINTS_PER_THREAD: usize = 20_000;
+const POINTS_PER_THREAD: usize = 2_000;
 
 /// Accepted values of the `variant` option.
 const VARIANTS: &[&str] = &["mf-tyre", "book"];
