@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import csv
 import sys
+import warnings
 from typing import Dict, List, Optional, Sequence, TextIO, Tuple
 
 import numpy as np
@@ -149,10 +150,16 @@ def run_eval(args: argparse.Namespace) -> int:
         )
         if progress:
             print(f"\r{PROG}: evaluated {part.stop}/{n} points", end="", file=sys.stderr, flush=True)
+    with open(args.output, "w", newline="") as f:
+        f.write(",".join([f"{name}_in" for name in names] + list(_core.OUTPUT_NAMES)) + "\n")
+        for start in range(0, n, CHUNK_ROWS):
+            part = slice(start, min(start + CHUNK_ROWS, n))
+            write_rows(f, table[part], outputs[part])
+            if progress:
+                print(f"\r{PROG}: evaluated {n} points, wrote {part.stop}/{n} rows", end="", file=sys.stderr,
+                      flush=True)
     if progress:
         print(file=sys.stderr)
-    with open(args.output, "w", newline="") as f:
-        write_results(f, names, table, outputs)
     return 0
 
 
@@ -166,6 +173,17 @@ def read_points(path: str) -> Tuple[List[str], npt.NDArray[np.float64]]:
                 raise UserError(f"{path}: empty file; expected a header line naming columns such as fz,kappa,alpha")
             names = [h.strip().lower() for h in header]
             _check_header(path, names)
+            try:  # the quick reader; the careful one below says which line is wrong
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore")  # "input contained no data": the header alone is no error here
+                    values = np.loadtxt(f, delimiter=",", dtype=np.float64, ndmin=2)
+                if values.size == 0 or values.shape[1] == len(names):
+                    return names, values.reshape(-1, len(names))
+            except ValueError:
+                pass
+            f.seek(0)
+            reader = csv.reader(f)
+            next(reader)
             rows: List[List[float]] = []
             for row in reader:
                 if not any(cell.strip() for cell in row):
@@ -215,13 +233,9 @@ def _inputs_of(
     return columns
 
 
-def write_results(
-    f: TextIO, names: List[str], inputs: npt.NDArray[np.float64], outputs: npt.NDArray[np.float64]
-) -> None:
-    """Write the input columns (as NAME_in) and the outputs as CSV, floats in full precision."""
-    f.write(",".join([f"{name}_in" for name in names] + list(_core.OUTPUT_NAMES)) + "\n")
-    for given, result in zip(inputs.tolist(), outputs.tolist()):
-        f.write(",".join(map(repr, given + result)) + "\n")
+def write_rows(f: TextIO, inputs: npt.NDArray[np.float64], outputs: npt.NDArray[np.float64]) -> None:
+    """Write CSV rows of the input values then the outputs, floats in full (shortest round-trip) precision."""
+    f.writelines(",".join(map(repr, given + result)) + "\n" for given, result in zip(inputs.tolist(), outputs.tolist()))
 
 
 def run_info(args: argparse.Namespace) -> int:
