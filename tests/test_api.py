@@ -346,3 +346,21 @@ def test_tyre_pull_and_mounting_side(mf61: tyrekit.Tyre) -> None:
     assert pull.slip_angle == pytest.approx(-mf61.straight_running(load).alpha_ply, rel=1e-12)
     same = tyrekit.tyre_pull((right, right), (left, right))
     assert same.steering_torque == pytest.approx(-2.0 * mf61.straight_running(load).mzr0, rel=1e-9)
+
+
+@pytest.mark.parametrize("name", ["MagicFormula62_Parameters.tir", "MagicFormula52_Parameters.tir"])
+@pytest.mark.parametrize("mode", [111, 121, 211, 112, 212])
+def test_mf62_and_mf52_files_evaluate_in_every_mode(name: str, mode: int) -> None:
+    tyre = tyrekit.read_tir(TIR_DATA / name)
+    fz0 = tyre.params["FNOMIN"]
+    kappa, alpha = np.meshgrid(np.linspace(-0.2, 0.2, 5), np.radians(np.linspace(-10, 10, 5)))
+    n = kappa.size
+    inputs = np.column_stack([np.full(n, fz0), kappa.ravel(), alpha.ravel(), np.full(n, 0.03),
+                              np.full(n, 0.01 if mode % 10 == 2 else 0.0), np.full(n, tyre.params["LONGVL"])])
+    out = tyrekit.mfeval(tyre, inputs, mode)
+    columns = [tyrekit.MFEVAL_COLUMNS.index(c) for c in ("Fx", "Fy", "Mz", "Mx", "My", "Rl", "rho", "Cz")]
+    assert np.all(np.isfinite(out[:, columns]))
+    # physical R_l below the free radius (NOTES.md 4.4), ISO-W signs of the forces
+    assert np.all(out[:, tyrekit.MFEVAL_COLUMNS.index("Rl")] < tyre.params["UNLOADED_RADIUS"] * 1.01)
+    fy = out[:, tyrekit.MFEVAL_COLUMNS.index("Fy")].reshape(kappa.shape)
+    assert np.all(fy[-1, 2] < 0.0 < fy[0, 2])  # positive slip angle: force to the right
