@@ -1,4 +1,4 @@
-"""Shared plumbing of the example scripts: the output directory and saving a matplotlib figure as PNG (Agg)."""
+"""Shared plumbing of the example scripts: the output directory, the axes style and saving a figure as PNG (Agg)."""
 
 from __future__ import annotations
 
@@ -24,6 +24,15 @@ def figure(rows: int, cols: int, size: Tuple[float, float]) -> Tuple[Figure, "li
     FigureCanvasAgg(fig)
     axes = fig.subplots(rows, cols, squeeze=False)
     return fig, [ax for row in axes for ax in row]
+
+
+def style(ax: Axes, *, vertical_axis: bool = True) -> None:
+    """Grid, the zero line(s) and a small legend: the look every example's axes share."""
+    ax.grid(True, alpha=0.3)
+    ax.axhline(0.0, color="k", lw=0.6)
+    if vertical_axis:
+        ax.axvline(0.0, color="k", lw=0.6)
+    ax.legend(fontsize=8)
 
 
 def save(fig: Figure, out: Path, name: str) -> Path:

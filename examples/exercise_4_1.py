@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from _common import figure, output_dir, save
+from _common import figure, output_dir, save, style
 from tyrekit.similarity import EXERCISE_4_1_STAND_INS, Similarity
 
 DEG = np.pi / 180.0
@@ -63,10 +63,7 @@ def main() -> None:
     ax2.set_xlabel("F_x [N]")
     ax2.set_ylabel("F_y [N]")
     for ax in (ax1, ax2):
-        ax.grid(True, alpha=0.3)
-        ax.axhline(0.0, color="k", lw=0.6)
-        ax.axvline(0.0, color="k", lw=0.6)
-        ax.legend(fontsize=8)
+        style(ax)
     fig.suptitle("Exercise 4.1: similarity method with F_x as input (Figure 4.35 data: stand-ins, see output)")
     save(fig, out, "exercise_4_1.png")
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from _common import figure, output_dir, save
+from _common import figure, output_dir, save, style
 from tyrekit import overturning
 
 LOAD_FACTORS = (0.25, 0.5, 1.0, 1.5, 2.0)
@@ -37,10 +37,7 @@ def main() -> None:
     for ax, yl in ((ax_f, "F_y [N]"), (ax_m, "M_x [N m]")):
         ax.set_xlabel("alpha [deg]")
         ax.set_ylabel(yl)
-        ax.grid(True, alpha=0.3)
-        ax.axhline(0.0, color="k", lw=0.6)
-        ax.axvline(0.0, color="k", lw=0.6)
-        ax.legend(fontsize=8)
+        style(ax)
     fig.suptitle("Figure 4.26: overturning couple (4.122)-(4.124), Table 4.3 (F_zo = 4.4 kN, R_o = 0.3 m)")
     save(fig, out, "figure_4_26.png")
 

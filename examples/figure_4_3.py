@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from _common import figure, output_dir, save
+from _common import figure, output_dir, save, style
 from tyrekit.similarity import Similarity
 
 FZ = 1500.0
@@ -41,9 +41,7 @@ def main() -> None:
     for ax, yl in ((ax_f, "F_y [N]"), (ax_m, "M_z [N m]")):
         ax.set_xlabel("alpha [deg]")
         ax.set_ylabel(yl)
-        ax.grid(True, alpha=0.3)
-        ax.axhline(0.0, color="k", lw=0.6)
-        ax.legend(fontsize=8)
+        style(ax, vertical_axis=False)
     fig.suptitle("Figure 4.3: similarity method, F_zo = 3000 N -> F_z = 1500 N (Table 4.1)")
     save(fig, out, "figure_4_3.png")
     i = int(np.argmax(fy2))

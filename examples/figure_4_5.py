@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from _common import figure, output_dir, save
+from _common import figure, output_dir, save, style
 from tyrekit.similarity import Similarity
 
 GAMMA_DEG = 5.0
@@ -40,10 +40,7 @@ def main() -> None:
                        (ax_x, "kappa [-]", "F_x [N]")):
         ax.set_xlabel(xl)
         ax.set_ylabel(yl)
-        ax.grid(True, alpha=0.3)
-        ax.axhline(0.0, color="k", lw=0.6)
-        ax.axvline(0.0, color="k", lw=0.6)
-        ax.legend(fontsize=8)
+        style(ax)
     fig.suptitle(f"Figure 4.5: camber gamma = {GAMMA_DEG:g} deg by the similarity method "
                  "(F_z = F_zo = 3000 N, mu_y = 1, mu_x = 1.26)")
     save(fig, out, "figure_4_5.png")

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from _common import figure, output_dir, save
+from _common import figure, output_dir, save, style
 from tyrekit.similarity import Similarity
 
 FZ = 4000.0
@@ -40,10 +40,7 @@ def main() -> None:
     for ax, yl in ((ax_f, "F_y [N]"), (ax_m, "M_z [N m]")):
         ax.set_xlabel("F_x [N]")
         ax.set_ylabel(yl)
-        ax.grid(True, alpha=0.3)
-        ax.axhline(0.0, color="k", lw=0.6)
-        ax.axvline(0.0, color="k", lw=0.6)
-        ax.legend(fontsize=8)
+        style(ax)
     fig.suptitle(f"Figure 4.7: similarity method at F_z = {FZ:g} N, gamma = {GAMMA_DEG:g} deg (Table 4.1, "
                  "(4.27)-(4.40))")
     save(fig, out, "figure_4_7.png")
