@@ -55,6 +55,9 @@ def add_fit_command(subparsers: argparse._SubParsersAction) -> None:
     fit.add_argument("--warmup", type=float, default=0.0, metavar="S", help="drop the first S seconds")
     fit.add_argument("--warmup-blocks", type=int, default=0, metavar="N", help="drop the first N condition blocks")
     fit.add_argument("--downsample", type=int, default=1, metavar="N", help="keep every N-th sample")
+    fit.add_argument("--drift", choices=("none", "reference"), default="none",
+                     help="'reference': remove the force and moment drift measured by repeated sweeps of one "
+                          "condition (default none)")
     fit.add_argument("--no-condition", action="store_true", help="fit the samples as read, without conditioning")
     fit.set_defaults(run=run_fit)
 
@@ -80,7 +83,7 @@ def run_fit(args: argparse.Namespace) -> int:
     data = read_many(args.data)
     if not args.no_condition:
         data = condition(data, settle_time=args.settle, warmup_time=args.warmup, warmup_blocks=args.warmup_blocks,
-                         downsample=args.downsample)
+                         downsample=args.downsample, drift=args.drift)
     print(f"tyrekit: {len(data)} samples from {len(args.data)} file(s)", file=sys.stderr)
     start = read_tir(args.start) if args.start else None
 

@@ -11,7 +11,7 @@ Needs the optional dependencies scipy and matplotlib: ``python -m pip install "t
 
 from __future__ import annotations
 
-from tyrekit.fit.condition import Tolerances, bin_average, condition, find_levels, label
+from tyrekit.fit.condition import Tolerances, bin_average, compensate_drift, condition, find_levels, label
 from tyrekit.fit.fitter import FitError, FitResult, Progress, StageOutcome, fit, fit_files
 from tyrekit.fit.data import (
     CHANNELS,
@@ -45,6 +45,7 @@ __all__ = [
     "StageOutcome",
     "Tolerances",
     "bin_average",
+    "compensate_drift",
     "condition",
     "figures",
     "find_levels",

@@ -5,6 +5,8 @@ finds those nominal levels of one channel as the dense modes of its histogram; :
 sample with the nominal value of each condition channel (``fz_nom``, ``gamma_nom``, ``p_nom``, ``vx_nom``) and
 a ``block`` number (consecutive samples with the same labels), and drops samples that are off every level
 (not settled), that follow a change of condition by less than the settling time, or that lie in the warm-up.
+With ``drift="reference"`` it also removes a slow additive drift of the force and moment channels measured by
+sweeps of one reference condition repeated through the run (:func:`compensate_drift`).
 """
 
 from __future__ import annotations
@@ -24,6 +26,12 @@ MIN_SPEED = 1.0
 """Samples slower than this [m/s] are dropped (wheel at standstill, slip undefined)."""
 MIN_LOAD_FRACTION = 0.05
 """Samples with a load below this fraction of the largest load level are dropped (tyre lifted)."""
+KAPPA_SWEEP = 0.05
+"""Range of kappa [-] above which a condition block counts as a longitudinal (drive/brake) sweep."""
+DRIFT_CHANNELS = ("fx", "fy", "mz", "mx", "my")
+"""Measured channels whose slow additive drift :func:`compensate_drift` removes."""
+DRIFT_BINS = 24
+"""Slip bins in which two sweeps of the reference condition are compared."""
 
 
 @dataclass(frozen=True)
@@ -96,12 +104,24 @@ def label(values: npt.ArrayLike, levels: npt.ArrayLike, tolerance: float) -> Arr
     return np.where(np.abs(x - nearest) <= tolerance, nearest, np.nan)
 
 
-def blocks(labels: Array) -> npt.NDArray[np.int64]:
-    """Block number of each sample: it grows by one wherever any column of ``labels`` (n, k) changes."""
+def blocks(labels: Array, breaks: Optional[npt.NDArray[np.bool_]] = None) -> npt.NDArray[np.int64]:
+    """Block number of each sample: it grows by one wherever any column of ``labels`` (n, k) changes, and at
+    the samples where ``breaks`` is set (e.g. the first sample of the next file)."""
     if len(labels) == 0:
         return np.zeros(0, dtype=np.int64)
-    same = (labels[1:] == labels[:-1]) | (np.isnan(labels[1:]) & np.isnan(labels[:-1]))
-    return np.concatenate([[0], np.cumsum(~same.all(axis=1))]).astype(np.int64)
+    same = ((labels[1:] == labels[:-1]) | (np.isnan(labels[1:]) & np.isnan(labels[:-1]))).all(axis=1)
+    if breaks is not None:
+        same &= ~breaks[1:]
+    return np.concatenate([[0], np.cumsum(~same)]).astype(np.int64)
+
+
+def time_gaps(t: Array) -> npt.NDArray[np.bool_]:
+    """Samples that follow a gap in time of more than ten sampling intervals (or a step back in time): where
+    one recording ends and the next begins (:meth:`Dataset.concat` leaves a gap of one second)."""
+    step = np.diff(t)
+    finite = step[np.isfinite(step) & (step > 0)]
+    limit = 10.0 * float(np.median(finite)) if finite.size else np.inf
+    return np.concatenate([[False], (step > limit) | (step < 0)])
 
 
 def condition(
@@ -112,6 +132,7 @@ def condition(
     warmup_time: float = 0.0,
     warmup_blocks: int = 0,
     downsample: int = 1,
+    drift: str = "none",
 ) -> Dataset:
     """Label every sample with its nominal condition and drop warm-up, transients and unsettled samples.
 
@@ -124,6 +145,8 @@ def condition(
     warmup_time : samples in the first ``warmup_time`` seconds of the data are dropped [s].
     warmup_blocks : the first this many condition blocks (e.g. a warm-up sweep) are dropped.
     downsample : keep every ``downsample``-th of the remaining samples (decimation; 1 keeps all).
+    drift : "none", or "reference" to remove the drift of the force and moment channels measured by repeated
+        sweeps of a reference condition (:func:`compensate_drift`, before decimation).
 
     Returns
     -------
@@ -132,6 +155,8 @@ def condition(
     """
     if downsample < 1:
         raise DataError(f"downsample must be >= 1, got {downsample}")
+    if drift not in ("none", "reference"):
+        raise DataError(f"drift must be 'none' or 'reference', got {drift!r}")
     if "fz" not in dataset:
         raise DataError(f"{dataset.source}: no fz channel to condition")
     n0 = len(dataset)
@@ -151,7 +176,7 @@ def condition(
         nominal[channel] = label(values, levels, tol)
         notes.append(f"{channel}: {len(levels)} levels {_levels_text(channel, levels)}")
     table = np.column_stack([nominal[c] for c in present])
-    block = blocks(table)
+    block = blocks(table, time_gaps(dataset["t"]) if "t" in dataset else None)
     settled = moving & ~np.isnan(table).any(axis=1)
     _drop(keep, ~settled, "off every nominal level or not rolling", notes)
     if "t" in dataset:
@@ -170,15 +195,123 @@ def condition(
         valid_blocks = np.unique(block[keep])
         first = valid_blocks[:warmup_blocks]
         _drop(keep, np.isin(block, first), f"in the first {warmup_blocks} condition block(s) (warm-up)", notes)
-    index = np.flatnonzero(keep)[::downsample]
-    if downsample > 1:
-        notes.append(f"decimated by {downsample}: {len(index)} of {int(keep.sum())} samples kept")
     channels = {f"{c}_nom": nominal[c] for c in present}
     channels["block"] = block.astype(np.float64)
-    out = dataset.with_channels(channels).select(index)
+    out = dataset.with_channels(channels).select(np.flatnonzero(keep))
+    if drift == "reference":
+        out = compensate_drift(out)
+    if downsample > 1:
+        index = np.arange(0, len(out), downsample)
+        notes.append(f"decimated by {downsample}: {len(index)} of {len(out)} samples kept")
+        out = out.select(index)
     for note in notes:
         out = out.with_note(f"conditioning: {note}")
     return out.with_note(f"conditioning: {len(out)} of {n0} samples kept")
+
+
+def longitudinal_sweeps(data: Dataset) -> Array:
+    """Samples of condition blocks that sweep kappa (its 5..95 % range in the block exceeds
+    :data:`KAPPA_SWEEP`): the drive/brake runs, told apart from cornering runs whose slip ratio only scatters.
+    Blocks are the ``block`` channel of :func:`condition`, else the distinct nominal conditions."""
+    kappa = data.get("kappa", 0.0)
+    if "block" in data:
+        _, group = np.unique(data["block"], return_inverse=True)
+    else:
+        _, group = condition_groups(data)
+    group = group.ravel()
+    order = np.argsort(group, kind="stable")
+    bounds = np.flatnonzero(np.diff(group[order], prepend=-1))
+    sweeping = np.zeros(int(group.max()) + 1 if group.size else 0, dtype=bool)
+    for g, part in zip(group[order][bounds], np.split(kappa[order], bounds[1:])):
+        lo, hi = np.percentile(part, [5, 95])
+        sweeping[g] = hi - lo > KAPPA_SWEEP
+    return sweeping[group]
+
+
+def _sweeps(dataset: Dataset) -> Tuple[Array, Array, Array]:
+    """Per sample of conditioned data: whether its block sweeps kappa (:func:`longitudinal_sweeps`), the
+    level of the slip the block holds (its median alpha rounded to 0.25 deg, or median kappa to 0.005) and
+    the block's mean time (sample index without a ``t`` channel)."""
+    sweeping = longitudinal_sweeps(dataset)
+    held = np.where(sweeping, dataset.get("alpha", 0.0), dataset.get("kappa", 0.0))
+    step = np.where(sweeping, np.radians(0.25), 0.005)
+    time = dataset["t"] if "t" in dataset else np.arange(len(dataset), dtype=np.float64)
+    _, group = np.unique(dataset["block"], return_inverse=True)
+    group = group.ravel()
+    level = np.zeros(len(dataset))
+    when = np.zeros(len(dataset))
+    for g in range(int(group.max()) + 1):
+        inside = group == g
+        level[inside] = step[inside][0] * np.round(np.median(held[inside]) / step[inside][0])
+        when[inside] = np.mean(time[inside])
+    return sweeping, level, when
+
+
+def compensate_drift(dataset: Dataset) -> Dataset:
+    """Remove a slow additive drift of the force and moment channels (:data:`DRIFT_CHANNELS`), measured by
+    repeated sweeps of a reference condition.
+
+    Blocks are grouped by their nominal condition, the slip they sweep and the level of the other slip. For
+    each kind of sweep (slip angle, slip ratio) the condition swept in the most blocks, at least two, is the
+    reference; each later sweep of it is compared with its first in :data:`DRIFT_BINS` bins of the swept slip
+    (the mean difference over the bins both occupy), which gives the drift at the sweep's mean time relative to
+    the first sweep. The drift is interpolated linearly in time between the reference sweeps (held constant
+    beyond them) and subtracted from every sample of that kind of sweep. An offset common to the whole run,
+    and a drift of the friction level (wear, temperature: a factor, not an offset) are not what this removes.
+    """
+    if "block" not in dataset:
+        raise DataError("compensate_drift needs conditioned data (the block channel of condition())")
+    if len(dataset) == 0:
+        return dataset
+    sweeping, level, when = _sweeps(dataset)
+    kind = sweeping.astype(np.float64)
+    labels = [dataset[f"{c}_nom"] for c in CONDITION_CHANNELS if f"{c}_nom" in dataset]
+    _, key_of = np.unique(np.column_stack(labels + [kind, level]), axis=0, return_inverse=True)
+    key_of = key_of.ravel()
+    block = dataset["block"]
+    channels = {c: dataset[c].copy() for c in DRIFT_CHANNELS if c in dataset}
+    notes: List[str] = []
+    for k, name in ((0.0, "slip-angle"), (1.0, "slip-ratio")):
+        of_kind = kind == k
+        if not of_kind.any():
+            continue
+        repeats = [(len(np.unique(block[key_of == j])), j) for j in np.unique(key_of[of_kind])]
+        count, ref = max(repeats)
+        if count < 2:
+            notes.append(f"drift: no repeated condition among the {name} sweeps; not compensated")
+            continue
+        ref_blocks = np.unique(block[key_of == ref])
+        slip = dataset["alpha" if k == 0.0 else "kappa"]
+        first = block == ref_blocks[0]
+        edges = np.linspace(slip[first].min(), slip[first].max(), DRIFT_BINS + 1)
+        times = [float(np.mean(when[first]))]
+        offsets: Dict[str, List[float]] = {c: [0.0] for c in channels}
+        for b in ref_blocks[1:]:
+            inside = block == b
+            times.append(float(np.mean(when[inside])))
+            for c in channels:
+                offsets[c].append(_binned_difference(slip, dataset[c], inside, first, edges))
+        for c, values in offsets.items():
+            channels[c][of_kind] -= np.interp(when[of_kind], times, np.nan_to_num(values))
+        largest = ", ".join(f"{c} {np.nanmax(np.abs(v)):.3g}" for c, v in offsets.items())
+        notes.append(f"drift: {name} sweeps compensated by {count} sweeps of one reference condition "
+                     f"(largest drift {largest})")
+    out = dataset.with_channels(channels)
+    for note in notes:
+        out = out.with_note(f"conditioning: {note}")
+    return out
+
+
+def _binned_difference(slip: Array, values: Array, later: Array, first: Array, edges: Array) -> float:
+    """Mean over the slip bins occupied by both sweeps of (mean of ``values`` in ``later`` - in ``first``)."""
+    def means(mask: Array) -> Array:
+        index = np.clip(np.searchsorted(edges, slip[mask], side="right") - 1, 0, len(edges) - 2)
+        counts = np.bincount(index, minlength=len(edges) - 1)
+        sums = np.bincount(index, weights=values[mask], minlength=len(edges) - 1)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return np.where(counts > 0, sums / counts, np.nan)
+    difference = means(later) - means(first)
+    return float(np.nanmean(difference)) if np.isfinite(difference).any() else float("nan")
 
 
 def _drop(keep: npt.NDArray[np.bool_], mask: npt.NDArray[np.bool_], why: str, notes: List[str]) -> None:

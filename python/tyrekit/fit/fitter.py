@@ -19,10 +19,10 @@ from typing import Callable, ContextManager, List, Mapping, Optional, Sequence, 
 import numpy as np
 
 from tyrekit import _core
-from tyrekit.fit.condition import condition_groups
+from tyrekit.fit.condition import condition_groups, longitudinal_sweeps
 from tyrekit.fit.data import Array, Dataset
 from tyrekit.fit.report import FitReport, stage_metrics
-from tyrekit.fit.stages import BOUNDS, CONSTRAINTS, NEEDS, REFITS, STAGE_NAMES, STAGES, Levels, Stage, stage
+from tyrekit.fit.stages import ALTERNATIVES, BOUNDS, CONSTRAINTS, NEEDS, REFITS, STAGE_NAMES, STAGES, Levels, Stage, stage
 from tyrekit.fit.start import generic_start, seeds_for, set_ranges
 from tyrekit.tyre import PARAMETERS, PathLike, Tyre, parse_tir, read_tir
 
@@ -39,8 +39,6 @@ PENALTY_WEIGHT = 30.0
 """Weight of a constraint violation, per unit violation, relative to one sample's scaled residual x sqrt(n)."""
 DIFF_STEP = 1e-6
 """Relative forward-difference step of the Jacobian (absolute below |x| = 0.1)."""
-KAPPA_SWEEP = 0.05
-"""Range of kappa [-] above which a condition block counts as a longitudinal (drive/brake) sweep."""
 OUTPUT_INDEX = {name: i for i, name in enumerate(_core.OUTPUT_NAMES)}
 
 
@@ -136,25 +134,6 @@ def _outputs(tyre: Tyre, data: Dataset, channels: Sequence[str]) -> List[Array]:
     return [table[:, OUTPUT_INDEX[c]] for c in channels]
 
 
-def longitudinal_sweeps(data: Dataset) -> Array:
-    """Samples of condition blocks that sweep kappa (its 5..95 % range in the block exceeds
-    :data:`KAPPA_SWEEP`): the drive/brake runs, told apart from cornering runs whose slip ratio only scatters.
-    Blocks are the ``block`` channel of :func:`tyrekit.fit.condition`, else the distinct nominal conditions."""
-    kappa = data.get("kappa", 0.0)
-    if "block" in data:
-        _, group = np.unique(data["block"], return_inverse=True)
-    else:
-        _, group = condition_groups(data)
-    group = group.ravel()
-    order = np.argsort(group, kind="stable")
-    bounds = np.flatnonzero(np.diff(group[order], prepend=-1))
-    sweeping = np.zeros(int(group.max()) + 1 if group.size else 0, dtype=bool)
-    for g, part in zip(group[order][bounds], np.split(kappa[order], bounds[1:])):
-        lo, hi = np.percentile(part, [5, 95])
-        sweeping[g] = hi - lo > KAPPA_SWEEP
-    return sweeping[group]
-
-
 def domain_mask(data: Dataset, domain: str, alpha_pure: float, kappa_pure: float) -> Array:
     """Samples of a stage domain. Longitudinal sweeps are found by :func:`longitudinal_sweeps`:
     "pure_long" their samples with |alpha| <= alpha_pure; "pure_lat" the other (side-slip) sweeps' samples
@@ -247,7 +226,7 @@ def fit(
         for name in REFITS.get(st.name, ()):
             done = next((i for i, o in enumerate(outcomes) if o.stage == name and not o.skipped), None)
             if done is not None:
-                again = _run_stage(least_squares, stage(name), tyre, dataset, False, fixed_set, all_bounds, loss,
+                again = _run_stage(least_squares, replace(stage(name), domain="all"), tyre, dataset, False, fixed_set, all_bounds, loss,
                                    progress, f_scale, max_samples, max_iterations, alpha_pure, kappa_pure)
                 outcomes[done] = _refitted(outcomes[done], again, st.name)
     metrics = tuple(m for st in STAGES if st.name in wanted
@@ -322,15 +301,52 @@ def _run_stage(least_squares: Callable[..., object], st: Stage, tyre: Tyre, data
         return _skip(st, len(data), "no parameter of the stage is identifiable or free")
     subset = data.select(np.unique(np.linspace(0, len(data) - 1, max_samples).astype(int))) \
         if len(data) > max_samples else data
-    basic = [k for k in free if k not in NEEDS]
-    passes = ([basic] if 0 < len(basic) < len(free) else []) + [free]
+    alternatives = [a for a in ALTERNATIVES.get(st.name, ()) if all(k in free for k in a.keys)]
     if progress is not None:
         progress(Progress(st.name, "start", 0, 0, math.nan,
                           f"{st.title}: {len(free)} parameters, {len(subset)} of {len(data)} samples"))
-    iterations = nfev = 0
+    counts = [0, 0]
+    if len(alternatives) < 2:
+        initial_cost, cost, message = _fit_passes(least_squares, st, tyre, subset, free, levels, bounds, loss,
+                                                  f_scale, max_iterations, progress, counts)
+    else:
+        snapshot = {k: params[k] for k in st.parameters}
+        others = {k for a in alternatives for k in a.keys}
+        tried = []
+        for alternative in alternatives:
+            for key, value in snapshot.items():
+                params[key] = value
+            for key, value in alternative.start(params).items():
+                params[key] = value
+            group = [k for k in free if k not in others or k in alternative.keys]
+            tried.append(_fit_passes(least_squares, st, tyre, subset, group, levels, bounds, loss, f_scale,
+                                     max_iterations, progress, counts) + ({k: params[k] for k in st.parameters},))
+        best = min(range(len(tried)), key=lambda i: tried[i][1])
+        for key, value in tried[best][3].items():
+            params[key] = value
+        initial_cost, cost, message = tried[best][:3]
+        chosen = alternatives[best].keys
+        free = [k for k in free if k not in others or k in chosen]
+        kept += [(k, f"0: fitting {', '.join(chosen)} instead gave the lower cost") for a in alternatives
+                 if a.keys != chosen for k in a.keys]
+    outcome = StageOutcome(st.name, st.title, tuple(free), tuple(kept), len(data), len(subset), counts[0],
+                           counts[1], initial_cost, cost, time.perf_counter() - clock, message=message)
+    if progress is not None:
+        progress(Progress(st.name, "done", counts[0], counts[1], outcome.cost_end, outcome.message))
+    return outcome
+
+
+def _fit_passes(least_squares: Callable[..., object], st: Stage, tyre: Tyre, data: Dataset, free: List[str],
+                levels: Levels, bounds: Mapping[str, Tuple[float, float]], loss: str, f_scale: float,
+                max_iterations: int, progress: Optional[ProgressCallback], counts: List[int]
+                ) -> Tuple[float, float, str]:
+    """Fit ``free`` in place on ``tyre``: first the parameters that need no load, camber or pressure steps, then
+    all of them. ``counts`` (iterations, evaluations) is advanced. Returns (start cost, end cost, status)."""
+    basic = [k for k in free if k not in NEEDS]
+    passes = ([basic] if 0 < len(basic) < len(free) else []) + [free]
     initial_cost = math.nan
     for group in passes:
-        problem = _Problem(st, tyre, subset, group, levels, bounds, progress, iterations, nfev)
+        problem = _Problem(st, tyre, data, group, levels, bounds, progress, counts[0], counts[1])
         x0 = problem.start()
         initial_cost = problem.initial_cost if math.isnan(initial_cost) else initial_cost
         with _single_threaded_blas():
@@ -338,13 +354,8 @@ def _run_stage(least_squares: Callable[..., object], st: Stage, tyre: Tyre, data
                                    method="trf", loss=loss, f_scale=f_scale, x_scale="jac",
                                    max_nfev=max_iterations, ftol=1e-9, xtol=1e-9, gtol=1e-9)
         problem.set(result.x)
-        iterations, nfev = problem.iterations, problem.nfev
-    outcome = StageOutcome(st.name, st.title, tuple(free), tuple(kept), len(data), len(subset), iterations, nfev,
-                           initial_cost, problem.cost(result.x), time.perf_counter() - clock,
-                           message=str(result.message))
-    if progress is not None:
-        progress(Progress(st.name, "done", problem.iterations, problem.nfev, outcome.cost_end, outcome.message))
-    return outcome
+        counts[0], counts[1] = problem.iterations, problem.nfev
+    return initial_cost, problem.cost(result.x), str(result.message)
 
 
 def _single_threaded_blas() -> ContextManager[object]:

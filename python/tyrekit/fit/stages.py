@@ -50,7 +50,7 @@ STAGES: Tuple[Stage, ...] = (
           _keys("PCY", "1") + _keys("PDY", "1 2 3") + _keys("PEY", "1 2 3 4 5") + _keys("PKY", "1 2 3 4 5 6 7")
           + _keys("PHY", "1 2") + _keys("PVY", "1 2 3 4") + _keys("PPY", "1 2 3 4 5")),
     Stage("mz0", "Mz, pure side slip", "mz", "pure_lat", "alpha",
-          _keys("QBZ", "1 2 3 4 5 10") + _keys("QCZ", "1") + _keys("QDZ", "1 2 3 4 6 7 8 9 10 11")
+          _keys("QBZ", "1 2 3 4 5 9 10") + _keys("QCZ", "1") + _keys("QDZ", "1 2 3 4 6 7 8 9 10 11")
           + _keys("QEZ", "1 2 3 4 5") + _keys("QHZ", "1 2 3 4") + _keys("PPZ", "1 2")),
     Stage("fx", "Fx, combined slip", "fx", "combined", "kappa",
           _keys("RBX", "1 2 3") + _keys("RCX", "1") + _keys("REX", "1 2") + _keys("RHX", "1")),
@@ -62,12 +62,47 @@ STAGES: Tuple[Stage, ...] = (
           _keys("QSX", "1 2 3 12 13 14") + ("PPMX1",)),
     Stage("my", "My, rolling resistance", "my", "all", "kappa", _keys("QSY", "1 2 3 4 5 6 7 8")),
 )
-"""Every stage, in fitting order. Mz0 fits the decay of the residual torque, B_r = (q_Bz9 lambda_Ky/lambda_muy*
-+ q_Bz10 B_y C_y) zeta_6 (4.E45), by QBZ10 alone: the two terms differ only through the load and camber
-dependence of B_y C_y, which side-slip sweeps do not resolve, and QBZ9 left free ran to a bound (0, or 100 with
-M_z off by 7 % of its peak); QBZ9 keeps its start value, 0 in the generic start (the preferred q_Bz9 = 0 of
-(4.E45)). Mx fits the terms a steady-state sweep identifies (QSX4..QSX11, the
-Besselink load/force interaction terms, keep their start values unless given a start file that sets them)."""
+"""Every stage, in fitting order. Mx fits the terms a steady-state sweep identifies (QSX4..QSX11, the Besselink
+load/force interaction terms, keep their start values unless given a start file that sets them)."""
+
+
+def _residual_slope_ratio(p: Mapping[str, float]) -> float:
+    """B_y C_y / (lambda_Ky / lambda_mu_y) at the nominal load and zero camber, from the F_y0 parameters:
+    K_yalpha0 / D_y (4.E25, 4.E22 with F_z = F_z0, zeta = 1). Converts q_Bz9 into q_Bz10 of (4.E45) and back."""
+    kya = p["PKY1"] * math.sin(p["PKY4"] * math.atan2(1.0, p["PKY2"])) * p["LKY"]
+    dy = p["PDY1"] * p["LMUY"]
+    ratio = (kya / dy) / (p["LKY"] / p["LMUY"]) if dy and p["LKY"] and p["LMUY"] else 0.0
+    return ratio if math.isfinite(ratio) and ratio != 0.0 else 1.0
+
+
+def _br_by_qbz9(p: Mapping[str, float]) -> Dict[str, float]:
+    return {"QBZ9": p["QBZ9"] + p["QBZ10"] * _residual_slope_ratio(p), "QBZ10": 0.0}
+
+
+def _br_by_qbz10(p: Mapping[str, float]) -> Dict[str, float]:
+    return {"QBZ9": 0.0, "QBZ10": p["QBZ10"] + p["QBZ9"] / _residual_slope_ratio(p)}
+
+
+@dataclass(frozen=True)
+class Alternative:
+    """One of several ways to describe the same effect: the keys it fits and their start values."""
+
+    keys: Tuple[str, ...]
+    """The .tir keys this alternative fits."""
+    start: Callable[[Mapping[str, float]], Dict[str, float]]
+    """Start values of every key of all the stage's alternatives, from the current parameters (the keys of the
+    other alternatives are set to 0)."""
+
+
+ALTERNATIVES: Dict[str, Tuple[Alternative, ...]] = {
+    "mz0": (Alternative(("QBZ9",), _br_by_qbz9), Alternative(("QBZ10",), _br_by_qbz10)),
+}
+"""Per stage: parameter sets of which the stage fits one at a time, each from the other's values converted, and
+keeps the set with the lower cost. B_r = (q_Bz9 lambda_Ky/lambda_muy* + q_Bz10 B_y C_y) zeta_6 (4.E45): the two
+terms differ only through the load and camber dependence of B_y C_y, which side-slip sweeps hardly resolve;
+both free, they ran to their bounds (M_z off by 7 % of its peak). Published files use either (q_Bz9 alone in
+most, PacejkaBook App. 3 34.5; MagicFormula61 both), and fixing one to 0 left the other structure 0.65 % of the
+M_z peak from noise-free data of a tyre that uses it."""
 
 STAGE_NAMES: Tuple[str, ...] = tuple(s.name for s in STAGES)
 

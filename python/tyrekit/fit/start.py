@@ -26,8 +26,7 @@ def generic_start(data: Dataset) -> Tuple[Tyre, Tuple[str, ...]]:
 
     FNOMIN is the median load, NOMPRES = INFLPRES the median pressure, LONGVL the median speed,
     UNLOADED_RADIUS the 99.5th percentile of the loaded or effective radius when measured; the *_RANGE
-    limits are set to the span of the data. QBZ9 is 0, so that QBZ10 B_y C_y, which the Mz0 stage fits,
-    carries B_r (4.E45) alone.
+    limits are set to the span of the data.
     """
     tyre = Tyre.defaults()
     params = tyre.params
@@ -40,7 +39,6 @@ def generic_start(data: Dataset) -> Tuple[Tyre, Tuple[str, ...]]:
             params[key] = float(np.median(data[channel]))
             notes.append(f"{key} = {params[key]:.6g} (median {channel})")
     params["INFLPRES"] = params["NOMPRES"]
-    params["QBZ9"] = 0.0
     radii = [np.percentile(data[c], 99.5) for c in ("rl", "re") if c in data and np.isfinite(data[c]).any()]
     if radii:
         params["UNLOADED_RADIUS"] = float(max(radii))

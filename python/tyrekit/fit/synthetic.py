@@ -3,7 +3,8 @@
 For testing the fitter (recovery of known curves) and for benchmarks. A run steps through every pressure,
 camber and load, and at each condition holds zero slip for ``ramp_time`` seconds, then sweeps one slip
 triangularly 0 -> +max -> -max -> 0; the condition changes take a ramp of ``ramp_time`` seconds (transients
-for the conditioning to drop).
+for the conditioning to drop). Optionally the first condition is swept again after every few sweeps and at
+the end: the repeated reference sweeps that measure drift.
 """
 
 from __future__ import annotations
@@ -34,6 +35,7 @@ def synthetic_run(
     ramp_time: float = 1.0,
     noise: float = 0.01,
     drift: float = 0.005,
+    reference_every: int = 0,
     seed: int = 0,
 ) -> Dataset:
     """A synthetic run of ``tyre`` evaluated with its MF-Tyre equations, limits off: the inputs, the loaded and
@@ -53,6 +55,8 @@ def synthetic_run(
         peak over the run [-]; the load channel has the same relative noise on the model input.
     drift : amplitude of a slow sinusoidal offset (one period over the run) of each force and moment, as a
         fraction of its peak [-].
+    reference_every : sweep the first condition again after every this many sweeps and at the end of the run
+        (0: never), as rigs do to measure drift (see :func:`tyrekit.fit.compensate_drift`).
     seed : random seed.
     """
     rng = np.random.default_rng(seed)
@@ -62,19 +66,21 @@ def synthetic_run(
     n_ramp = int(ramp_time * rate)
     phase = np.linspace(0.0, 4.0, n_sweep, endpoint=False)
     triangle = np.where(phase < 1, phase, np.where(phase < 3, 2 - phase, phase - 4)) * amplitude
+    targets = [np.array([fz, gamma, p, other]) for p in pressures for gamma in cambers
+               for other in (slip_angles if sweep == "kappa" else (0.0,)) for fz in loads]
+    if reference_every > 0:
+        reference = targets[0]
+        targets = [t for i, target in enumerate(targets)
+                   for t in ([reference, target] if i and i % reference_every == 0 else [target])] + [reference]
     parts: Dict[str, List[Array]] = {k: [] for k in ("fz", "gamma", "p", "alpha", "kappa")}
     previous = None
-    for p in pressures:
-        for gamma in cambers:
-            for other in (slip_angles if sweep == "kappa" else (0.0,)):
-                for fz in loads:
-                    target = np.array([fz, gamma, p, other])
-                    if previous is not None and n_ramp:
-                        ramp = np.linspace(0.0, 1.0, n_ramp)[:, None] * (target - previous) + previous
-                        _append(parts, ramp, np.zeros(n_ramp), sweep)
-                    steady = np.tile(target, (n_ramp + n_sweep, 1))
-                    _append(parts, steady, np.concatenate([np.zeros(n_ramp), triangle]), sweep)
-                    previous = target
+    for target in targets:
+        if previous is not None and n_ramp:
+            ramp = np.linspace(0.0, 1.0, n_ramp)[:, None] * (target - previous) + previous
+            _append(parts, ramp, np.zeros(n_ramp), sweep)
+        steady = np.tile(target, (n_ramp + n_sweep, 1))
+        _append(parts, steady, np.concatenate([np.zeros(n_ramp), triangle]), sweep)
+        previous = target
     inputs = {k: np.concatenate(v) for k, v in parts.items()}
     n = len(inputs["fz"])
     fz_true = inputs["fz"] * (1.0 + noise * rng.standard_normal(n))
