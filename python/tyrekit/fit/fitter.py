@@ -22,7 +22,8 @@ from tyrekit import _core
 from tyrekit.fit.condition import condition_groups, longitudinal_sweeps
 from tyrekit.fit.data import Array, Dataset
 from tyrekit.fit.report import FitReport, stage_metrics
-from tyrekit.fit.stages import ALTERNATIVES, BOUNDS, CONSTRAINTS, NEEDS, REFITS, STAGE_NAMES, STAGES, Levels, Stage, stage
+from tyrekit.fit.stages import (ALTERNATIVES, BOUNDS, CONSTRAINTS, NEEDS, REFITS, STAGE_NAMES, STAGES, Levels, Stage,
+                                stage)
 from tyrekit.fit.start import generic_start, seeds_for, set_ranges
 from tyrekit.tyre import PARAMETERS, PathLike, Tyre, parse_tir, read_tir
 
@@ -223,11 +224,11 @@ def fit(
                                    progress, f_scale, max_samples, max_iterations, alpha_pure, kappa_pure))
         if outcomes[-1].skipped:
             continue
-        for name in REFITS.get(st.name, ()):
+        for name, domain in REFITS.get(st.name, ()):
             done = next((i for i, o in enumerate(outcomes) if o.stage == name and not o.skipped), None)
             if done is not None:
-                again = _run_stage(least_squares, replace(stage(name), domain="all"), tyre, dataset, False, fixed_set, all_bounds, loss,
-                                   progress, f_scale, max_samples, max_iterations, alpha_pure, kappa_pure)
+                again = _run_stage(least_squares, replace(stage(name), domain=domain), tyre, dataset, False,
+                                   fixed_set, all_bounds, loss, progress, f_scale, max_samples, max_iterations, alpha_pure, kappa_pure)
                 outcomes[done] = _refitted(outcomes[done], again, st.name)
     metrics = tuple(m for st in STAGES if st.name in wanted
                     for m in stage_metrics(st, dataset, domain_mask(dataset, st.domain, alpha_pure, kappa_pure),
