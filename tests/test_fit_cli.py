@@ -16,29 +16,16 @@ from tyrekit import fit  # noqa: E402
 from tyrekit.fit.fitter import FitError, Progress, fit as run_fit  # noqa: E402
 from tyrekit.fit.synthetic import synthetic_run  # noqa: E402
 from test_cli import assert_one_line_error, run  # noqa: E402
-
-TTC_NAMES = ["ET", "V", "SA", "IA", "P", "FX", "FY", "FZ", "MX", "MZ", "SR"]
-TTC_UNITS = ["s", "kph", "deg", "deg", "kPa", "N", "N", "N", "N-m", "N-m", "none"]
-
+from ttc_files import write_ttc_dat  # noqa: E402
 
 def small_run() -> fit.Dataset:
     truth = tyrekit.read_tir(BOOK_APP3)
     return synthetic_run(truth, sweep="alpha", loads=(2000.0, 4000.0, 6000.0), rate=8.0, seed=7)
 
 
-def write_as_ttc_dat(data: fit.Dataset, path: Path) -> None:
-    """The run in TTC conventions: SAE axes, km/h, kPa, degrees."""
-    deg = 180 / np.pi
-    columns = [data["t"], data["vx"] * 3.6, -data["alpha"] * deg, data["gamma"] * deg, data["p"] / 1e3,
-               data["fx"], -data["fy"], -data["fz"], data["mx"], -data["mz"], data["kappa"]]
-    lines = ["synthetic cornering run", "\t".join(TTC_NAMES), "\t".join(TTC_UNITS)]
-    lines += ["\t".join(f"{v:.6g}" for v in row) for row in np.column_stack(columns)]
-    path.write_text("\n".join(lines) + "\n")
-
-
 def test_cli_fit_writes_tir_and_pdf(tmp_path: Path) -> None:
     data_file = tmp_path / "B0000run1.dat"
-    write_as_ttc_dat(small_run(), data_file)
+    write_ttc_dat(small_run(), data_file)
     out, pdf = tmp_path / "fitted.tir", tmp_path / "report.pdf"
     result = run("fit", str(data_file), "-o", str(out), "--report", str(pdf), "--stages", "fy0,mz0",
                  "--fix", "PHY2")
@@ -64,7 +51,7 @@ def test_cli_fit_writes_tir_and_pdf(tmp_path: Path) -> None:
 )
 def test_cli_fit_user_errors_are_one_line(tmp_path: Path, args: list, fragment: str) -> None:
     data_file = tmp_path / "run.dat"
-    write_as_ttc_dat(small_run(), data_file)
+    write_ttc_dat(small_run(), data_file)
     assert_one_line_error(run("fit", str(data_file), "-o", str(tmp_path / "o.tir"), *args), fragment)
 
 

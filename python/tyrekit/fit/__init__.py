@@ -11,7 +11,8 @@ Needs the optional dependencies scipy and matplotlib: ``python -m pip install "t
 
 from __future__ import annotations
 
-from tyrekit.fit.condition import Tolerances, bin_average, compensate_drift, condition, find_levels, label
+from tyrekit.fit.condition import (Tolerances, bin_average, compensate_drift, condition, find_levels, free_rolling,
+                                   label)
 from tyrekit.fit.fitter import FitError, FitResult, Progress, StageOutcome, fit, fit_files
 from tyrekit.fit.data import (
     CHANNELS,
@@ -51,6 +52,7 @@ __all__ = [
     "find_levels",
     "fit",
     "fit_files",
+    "free_rolling",
     "label",
     "read_csv",
     "read_many",

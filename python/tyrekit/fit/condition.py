@@ -213,7 +213,14 @@ def longitudinal_sweeps(data: Dataset) -> Array:
     """Samples of condition blocks that sweep kappa (its 5..95 % range in the block exceeds
     :data:`KAPPA_SWEEP`): the drive/brake runs, told apart from cornering runs whose slip ratio only scatters.
     Blocks are the ``block`` channel of :func:`condition`, else the distinct nominal conditions."""
-    kappa = data.get("kappa", 0.0)
+    group, parts = _block_parts(data, data.get("kappa", 0.0))
+    sweeping = np.array([np.ptp(np.percentile(part, [5, 95])) > KAPPA_SWEEP for part in parts], dtype=bool)
+    return sweeping[group] if group.size else np.zeros(0, dtype=bool)
+
+
+def _block_parts(data: Dataset, values: Array) -> Tuple[npt.NDArray[np.intp], List[Array]]:
+    """(group of each sample, ``values`` of each group): groups are the ``block`` channel of :func:`condition`,
+    else the distinct nominal conditions."""
     if "block" in data:
         _, group = np.unique(data["block"], return_inverse=True)
     else:
@@ -221,11 +228,27 @@ def longitudinal_sweeps(data: Dataset) -> Array:
     group = group.ravel()
     order = np.argsort(group, kind="stable")
     bounds = np.flatnonzero(np.diff(group[order], prepend=-1))
-    sweeping = np.zeros(int(group.max()) + 1 if group.size else 0, dtype=bool)
-    for g, part in zip(group[order][bounds], np.split(kappa[order], bounds[1:])):
-        lo, hi = np.percentile(part, [5, 95])
-        sweeping[g] = hi - lo > KAPPA_SWEEP
-    return sweeping[group]
+    return group, np.split(values[order], bounds[1:]) if group.size else []
+
+
+def free_rolling(data: Dataset, kappa_pure: float) -> Dataset:
+    """``data`` with kappa = 0 in the side-slip sweeps of a free-rolling tyre: the blocks that do not sweep kappa
+    (:func:`longitudinal_sweeps`) and whose median |kappa| is at most ``kappa_pure``. A rig computes the slip
+    ratio from a radius measured in straight running; at large slip angles the loaded and effective radii change
+    and the computed ratio drifts from the zero of a wheel without drive or brake torque (F_x stays near the
+    rolling resistance). Blocks held at a slip ratio keep theirs."""
+    if "kappa" not in data or len(data) == 0:
+        return data
+    kappa = data["kappa"]
+    group, parts = _block_parts(data, kappa)
+    held = np.array([np.median(np.abs(part)) <= kappa_pure for part in parts], dtype=bool)[group]
+    free = held & ~longitudinal_sweeps(data)
+    if not free.any() or not np.any(kappa[free] != 0):
+        return data
+    lo, hi = np.percentile(kappa[free], [0.5, 99.5])
+    return data.with_channels({"kappa": np.where(free, 0.0, kappa)},
+                              f"kappa of the free-rolling side-slip sweeps taken as 0 ({int(free.sum())} samples; "
+                              f"measured 0.5..99.5 % range {lo:.3g} .. {hi:.3g})")
 
 
 def _sweeps(dataset: Dataset) -> Tuple[Array, Array, Array]:

@@ -19,7 +19,7 @@ from typing import Callable, ContextManager, List, Mapping, Optional, Sequence, 
 import numpy as np
 
 from tyrekit import _core
-from tyrekit.fit.condition import condition_groups, longitudinal_sweeps
+from tyrekit.fit.condition import condition_groups, free_rolling, longitudinal_sweeps
 from tyrekit.fit.data import Array, Dataset
 from tyrekit.fit.report import FitReport, stage_metrics
 from tyrekit.fit.stages import (ALTERNATIVES, BOUNDS, CONSTRAINTS, NEEDS, REFITS, STAGE_NAMES, STAGES, Levels, Stage,
@@ -40,6 +40,13 @@ PENALTY_WEIGHT = 30.0
 """Weight of a constraint violation, per unit violation, relative to one sample's scaled residual x sqrt(n)."""
 DIFF_STEP = 1e-6
 """Relative forward-difference step of the Jacobian (absolute below |x| = 0.1)."""
+PASSED_OVER = "0: fitting "
+"""Start of the reason given for the keys of an alternative not chosen (see :data:`ALTERNATIVES`); a refit keeps
+them at 0 and fits the chosen alternative only."""
+FTOL = 1e-7
+"""Relative decrease of the cost below which a pass stops. At 1e-9 the M_z0 stage of a TTC-like cornering and
+drive/brake pair crept on for 477 iterations (68 s) without a visible gain; the recovery tests end the same at
+1e-7, while 1e-6 stopped one of them early (F_y 0.77 -> 2.1 % of its peak)."""
 OUTPUT_INDEX = {name: i for i, name in enumerate(_core.OUTPUT_NAMES)}
 
 
@@ -177,6 +184,7 @@ def fit(
     Parameters
     ----------
     dataset : measured (preferably conditioned) samples, ISO-W, SI; needs ``fz`` and the channels of the stages.
+        Side-slip sweeps of a free-rolling tyre are fitted at kappa = 0 (:func:`tyrekit.fit.condition.free_rolling`).
     start : starting tyre; its values are the start of every fitted parameter and the value of every other
         one (FNOMIN, R0, ...). Default: :func:`tyrekit.fit.start.generic_start` of the data, with each stage's
         seeds read from the curves (peak, slope, asymptote per load step).
@@ -210,6 +218,7 @@ def fit(
     all_bounds.update({k.upper(): (float(lo), float(hi)) for k, (lo, hi) in (bounds or {}).items()})
     fixed_set = {k.upper() for k in fixed}
     notes: List[str] = []
+    dataset = free_rolling(dataset, kappa_pure)
     if start is None:
         tyre, start_notes = generic_start(dataset)
         notes += [f"start: {n}" for n in start_notes]
@@ -227,8 +236,10 @@ def fit(
         for name, domain in REFITS.get(st.name, ()):
             done = next((i for i, o in enumerate(outcomes) if o.stage == name and not o.skipped), None)
             if done is not None:
+                passed_over = {k for k, why in outcomes[done].kept if why.startswith(PASSED_OVER)}
                 again = _run_stage(least_squares, replace(stage(name), domain=domain), tyre, dataset, False,
-                                   fixed_set, all_bounds, loss, progress, f_scale, max_samples, max_iterations, alpha_pure, kappa_pure)
+                                   fixed_set | passed_over, all_bounds, loss, progress, f_scale, max_samples, max_iterations,
+                                   alpha_pure, kappa_pure)
                 outcomes[done] = _refitted(outcomes[done], again, st.name)
     metrics = tuple(m for st in STAGES if st.name in wanted
                     for m in stage_metrics(st, dataset, domain_mask(dataset, st.domain, alpha_pure, kappa_pure),
@@ -328,7 +339,7 @@ def _run_stage(least_squares: Callable[..., object], st: Stage, tyre: Tyre, data
         initial_cost, cost, message = tried[best][:3]
         chosen = alternatives[best].keys
         free = [k for k in free if k not in others or k in chosen]
-        kept += [(k, f"0: fitting {', '.join(chosen)} instead gave the lower cost") for a in alternatives
+        kept += [(k, f"{PASSED_OVER}{', '.join(chosen)} instead gave the lower cost") for a in alternatives
                  if a.keys != chosen for k in a.keys]
     outcome = StageOutcome(st.name, st.title, tuple(free), tuple(kept), len(data), len(subset), counts[0],
                            counts[1], initial_cost, cost, time.perf_counter() - clock, message=message)
@@ -353,7 +364,7 @@ def _fit_passes(least_squares: Callable[..., object], st: Stage, tyre: Tyre, dat
         with _single_threaded_blas():
             result = least_squares(problem.residuals, x0, jac=problem.jacobian, bounds=problem.bounds(),
                                    method="trf", loss=loss, f_scale=f_scale, x_scale="jac",
-                                   max_nfev=max_iterations, ftol=1e-9, xtol=1e-9, gtol=1e-9)
+                                   max_nfev=max_iterations, ftol=FTOL, xtol=1e-9, gtol=1e-9)
         problem.set(result.x)
         counts[0], counts[1] = problem.iterations, problem.nfev
     return initial_cost, problem.cost(result.x), str(result.message)
