@@ -59,11 +59,13 @@ STAGES: Tuple[Stage, ...] = (
           + _keys("RVY", "1 2 3 4 5 6")),
     Stage("mz", "Mz, combined slip", "mz", "combined", "kappa", _keys("SSZ", "1 2 3 4")),
     Stage("mx", "Mx, overturning couple", "mx", "all", "alpha",
-          _keys("QSX", "1 2 3 12 13 14") + ("PPMX1",)),
+          _keys("QSX", "1 2 3 4 7 8 10 12 13 14") + ("PPMX1",)),
     Stage("my", "My, rolling resistance", "my", "all", "kappa", _keys("QSY", "1 2 3 4 5 6 7 8")),
 )
-"""Every stage, in fitting order. Mx fits the terms a steady-state sweep identifies (QSX4..QSX11, the Besselink
-load/force interaction terms, keep their start values unless given a start file that sets them)."""
+"""Every stage, in fitting order. Mx fits the amplitudes of the Besselink load/force interaction terms of (4.E69)
+(QSX4, QSX7, QSX8, QSX10) but not their shape factors (QSX5, QSX6, QSX9, QSX11 keep their start values): with
+the shapes free the fit ended in poorer minima (M_x RMS 5.1 % of the peak against 1.5 % on one MF 6.1 cornering
+run), and without the amplitudes M_x was 9-11 % off."""
 
 
 def _residual_slope_ratio(p: Mapping[str, float]) -> float:
@@ -161,7 +163,7 @@ _need(("load2",), "PDX2 PEX2 PKX2 PHX2 PVX2 PDY2 PEY2 PKY2 PHY2 PVY2 PKY7 PVY4 Q
                   "QEZ2 QHZ2 QHZ4 REX2 REY2 RHY2 RVY2 SSZ4 QSX13 QSY6 QSY7")
 _need(("load3",), "PEX3 PKX3 PKY4 QBZ3 QEZ3")
 _need(("camber2",), "PEY4 PKY6 PKY7 PVY3 PVY4 PPY5 QBZ4 QDZ3 QDZ8 QDZ9 QEZ5 QHZ3 QHZ4 PPZ2 RVY3 SSZ3 SSZ4 "
-                    "QSX2 QSX14 PPMX1")
+                    "QSX2 QSX7 QSX10 QSX14 PPMX1")
 _need(("camber3",), "PDX3 PEY5 PKY3 PKY5 PDY3 QBZ5 QDZ4 QDZ10 QDZ11 RBX3 RBY4 QSX12 QSY5 QSY6")
 _need(("camber_signs2",), "QBZ5")  # B_t (4.E40): QBZ5 |gamma| is QBZ4 gamma while all cambers have one sign
 _need(("pressure2",), "PPX1 PPX3 PPY1 PPY2 PPY3 PPY5 PPZ1 PPZ2 PPMX1 QSY8")
