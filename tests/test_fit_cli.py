@@ -93,3 +93,11 @@ def test_api_errors() -> None:
         run_fit(data, bounds={"PDY1": (2.0, 1.0)})
     result = run_fit(data, stages=["fx0", "my"])
     assert "fewer than" in result.stages[0].skipped or "no" in result.stages[0].skipped
+
+
+def test_fit_files_reads_conditions_and_fits(tmp_path: Path) -> None:
+    data_file = tmp_path / "B0000run2.dat"
+    write_ttc_dat(small_run(), data_file)
+    result = fit.fit_files([data_file], conditioning={"settle_time": 1.0}, stages=["fy0"])
+    assert any("within 1 s of a change of condition" in n for n in result.report.notes)
+    assert result.report.metric("fy0").r2 > 0.99

@@ -458,14 +458,14 @@ class _Problem:
         return jac
 
 
-def fit_files(paths: Sequence[PathLike], start: Optional[PathLike] = None, **options: object) -> FitResult:
+def fit_files(paths: Sequence[PathLike], start: Optional[PathLike] = None,
+              conditioning: Optional[Mapping[str, object]] = None, **options: object) -> FitResult:
     """Read, condition and fit measurement files in one call: :func:`tyrekit.fit.read_many`,
-    :func:`tyrekit.fit.condition` with its defaults, then :func:`fit` with ``options``."""
+    :func:`tyrekit.fit.condition` with the keyword arguments ``conditioning`` (e.g. ``{"drift": "reference"}``;
+    its defaults without), then :func:`fit` with ``options``."""
     from tyrekit.fit.condition import condition
     from tyrekit.fit.data import read_many
 
-    data = condition(read_many(paths))
+    data = condition(read_many(paths), **(conditioning or {}))  # type: ignore[arg-type]
     tyre = read_tir(os.fspath(start)) if start is not None else None
     return fit(data, start=tyre, **options)  # type: ignore[arg-type]
-
-
