@@ -84,7 +84,8 @@ INCH = 0.0254
 
 UNIT_FACTORS: Dict[str, Dict[str, float]] = {
     "time": {"s": 1.0, "sec": 1.0, "ms": 1e-3, "min": 60.0},
-    "speed": {"m/s": 1.0, "kph": 1 / 3.6, "km/h": 1 / 3.6, "kmh": 1 / 3.6, "mph": 0.44704},
+    "speed": {"m/s": 1.0, "m/sec": 1.0, "kph": 1 / 3.6, "km/h": 1 / 3.6, "kmh": 1 / 3.6, "km/hr": 1 / 3.6,
+              "mph": 0.44704, "mi/h": 0.44704, "ft/s": 0.3048},
     "spin": {"rad/s": 1.0, "rpm": 2 * math.pi / 60, "1/min": 2 * math.pi / 60, "deg/s": math.pi / 180},
     "force": {"n": 1.0, "kn": 1e3, "lb": LB, "lbf": LB, "lbs": LB},
     "moment": {"nm": 1.0, "n*m": 1.0, "n-m": 1.0, "n m": 1.0, "n.m": 1.0, "knm": 1e3, "ft-lb": LB * 0.3048,
