@@ -257,16 +257,13 @@ def _sweeps(dataset: Dataset) -> Tuple[Array, Array, Array]:
     the block's mean time (sample index without a ``t`` channel)."""
     sweeping = longitudinal_sweeps(dataset)
     held = np.where(sweeping, dataset.get("alpha", 0.0), dataset.get("kappa", 0.0))
-    step = np.where(sweeping, np.radians(0.25), 0.005)
     time = dataset["t"] if "t" in dataset else np.arange(len(dataset), dtype=np.float64)
-    _, group = np.unique(dataset["block"], return_inverse=True)
-    group = group.ravel()
-    level = np.zeros(len(dataset))
-    when = np.zeros(len(dataset))
-    for g in range(int(group.max()) + 1):
-        inside = group == g
-        level[inside] = step[inside][0] * np.round(np.median(held[inside]) / step[inside][0])
-        when[inside] = np.mean(time[inside])
+    group, held_parts = _block_parts(dataset, held)
+    _, time_parts = _block_parts(dataset, time)
+    _, sweep_parts = _block_parts(dataset, sweeping.astype(np.float64))
+    step = np.where([part[0] > 0 for part in sweep_parts], np.radians(0.25), 0.005)
+    level = (step * np.round(np.array([np.median(part) for part in held_parts]) / step))[group]
+    when = np.array([np.mean(part) for part in time_parts])[group]
     return sweeping, level, when
 
 

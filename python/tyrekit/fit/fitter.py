@@ -40,9 +40,6 @@ PENALTY_WEIGHT = 30.0
 """Weight of a constraint violation, per unit violation, relative to one sample's scaled residual x sqrt(n)."""
 DIFF_STEP = 1e-6
 """Relative forward-difference step of the Jacobian (absolute below |x| = 0.1)."""
-PASSED_OVER = "0: fitting "
-"""Start of the reason given for the keys of an alternative not chosen (see :data:`ALTERNATIVES`); a refit keeps
-them at 0 and fits the chosen alternative only."""
 FTOL = 1e-7
 """Relative decrease of the cost below which a pass stops. At 1e-9 the M_z0 stage of a TTC-like cornering and
 drive/brake pair crept on for 477 iterations (68 s) without a visible gain; the recovery tests end the same at
@@ -94,6 +91,9 @@ class StageOutcome:
     """Why the stage did not run ("" if it ran)."""
     message: str = ""
     """The optimiser's status message."""
+    passed_over: Tuple[str, ...] = ()
+    """Keys of the alternatives (:data:`tyrekit.fit.stages.ALTERNATIVES`) not chosen, held at 0; a refit keeps
+    them there and fits the chosen alternative only."""
 
 
 @dataclass
@@ -236,10 +236,9 @@ def fit(
         for name, domain in REFITS.get(st.name, ()):
             done = next((i for i, o in enumerate(outcomes) if o.stage == name and not o.skipped), None)
             if done is not None:
-                passed_over = {k for k, why in outcomes[done].kept if why.startswith(PASSED_OVER)}
                 again = _run_stage(least_squares, replace(stage(name), domain=domain), tyre, dataset, False,
-                                   fixed_set | passed_over, all_bounds, loss, progress, f_scale, max_samples, max_iterations,
-                                   alpha_pure, kappa_pure)
+                                   fixed_set | set(outcomes[done].passed_over), all_bounds, loss, progress, f_scale,
+                                   max_samples, max_iterations, alpha_pure, kappa_pure)
                 outcomes[done] = _refitted(outcomes[done], again, st.name)
     metrics = tuple(m for st in STAGES if st.name in wanted
                     for m in stage_metrics(st, dataset, domain_mask(dataset, st.domain, alpha_pure, kappa_pure),
@@ -318,6 +317,7 @@ def _run_stage(least_squares: Callable[..., object], st: Stage, tyre: Tyre, data
         progress(Progress(st.name, "start", 0, 0, math.nan,
                           f"{st.title}: {len(free)} parameters, {len(subset)} of {len(data)} samples"))
     counts = [0, 0]
+    passed_over: Tuple[str, ...] = ()
     if len(alternatives) < 2:
         initial_cost, cost, message = _fit_passes(least_squares, st, tyre, subset, free, levels, bounds, loss,
                                                   f_scale, max_iterations, progress, counts)
@@ -339,10 +339,11 @@ def _run_stage(least_squares: Callable[..., object], st: Stage, tyre: Tyre, data
         initial_cost, cost, message = tried[best][:3]
         chosen = alternatives[best].keys
         free = [k for k in free if k not in others or k in chosen]
-        kept += [(k, f"{PASSED_OVER}{', '.join(chosen)} instead gave the lower cost") for a in alternatives
-                 if a.keys != chosen for k in a.keys]
+        passed_over = tuple(k for a in alternatives if a.keys != chosen for k in a.keys)
+        kept += [(k, f"0: fitting {', '.join(chosen)} instead gave the lower cost") for k in passed_over]
     outcome = StageOutcome(st.name, st.title, tuple(free), tuple(kept), len(data), len(subset), counts[0],
-                           counts[1], initial_cost, cost, time.perf_counter() - clock, message=message)
+                           counts[1], initial_cost, cost, time.perf_counter() - clock, message=message,
+                           passed_over=passed_over)
     if progress is not None:
         progress(Progress(st.name, "done", counts[0], counts[1], outcome.cost_end, outcome.message))
     return outcome
