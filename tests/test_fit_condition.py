@@ -41,8 +41,11 @@ def test_condition_labels_and_drops_transients() -> None:
     np.testing.assert_allclose(np.unique(out["fz_nom"]), [1000.0, 2000.0, 3000.0], atol=5.0)
     assert np.max(np.abs(out["fz"] - out["fz_nom"])) <= 0.08 * np.percentile(data["fz"], 99)
     assert len(np.unique(out["block"])) == 6
-    # no sample within 0.5 s after a step, and every step keeps about 19.5 s of its 20 s
-    for b in np.unique(out["block"]):
+    # no sample within 0.5 s after a step, and every later step keeps about 19.5 s of its 20 s; the recording
+    # starts at the first condition, settled
+    first, *later = np.unique(out["block"])
+    assert out["t"][out["block"] == first].min() == 0.0
+    for b in later:
         t = out["t"][out["block"] == b]
         assert 19.0 < t.max() - t.min() + 0.01 <= 20.0
     assert len(out) < len(data) - 5 * 100

@@ -11,13 +11,14 @@ sweeps of one reference condition repeated through the run (:func:`compensate_dr
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import warnings
+from dataclasses import dataclass, replace
 from typing import Dict, List, Optional, Tuple
 
 import numpy as np
 import numpy.typing as npt
 
-from tyrekit.fit.data import Array, Dataset, DataError
+from tyrekit.fit.data import Array, Dataset, DataError, Dropped, LevelSet
 
 CONDITION_CHANNELS = ("fz", "gamma", "p", "vx")
 """Channels whose steps define an operating condition, in the order of their labels."""
@@ -32,6 +33,16 @@ DRIFT_CHANNELS = ("fx", "fy", "mz", "mx", "my")
 """Measured channels whose slow additive drift :func:`compensate_drift` removes."""
 DRIFT_BINS = 24
 """Slip bins in which two sweeps of the reference condition are compared."""
+MIN_BLOCK_SAMPLES = 50
+"""Samples a recorded block needs for its median to count towards the levels (:func:`levels_of_blocks`)."""
+MIN_BLOCKS = 3
+"""Recorded blocks a file needs for its levels to be found from block medians rather than the histogram."""
+WARN_FRACTION = 0.1
+"""Fraction of the samples above which conditioning warns of what it dropped."""
+
+
+class DataWarning(UserWarning):
+    """Conditioning dropped or refused a large part of the data; the message says what and why."""
 
 
 @dataclass(frozen=True)
@@ -104,12 +115,17 @@ def label(values: npt.ArrayLike, levels: npt.ArrayLike, tolerance: float) -> Arr
     return np.where(np.abs(x - nearest) <= tolerance, nearest, np.nan)
 
 
+def _same_rows(a: Array, b: Array) -> npt.NDArray[np.bool_]:
+    """Rows of ``a`` equal to those of ``b``, NaN equal to NaN."""
+    return ((a == b) | (np.isnan(a) & np.isnan(b))).all(axis=1)
+
+
 def blocks(labels: Array, breaks: Optional[npt.NDArray[np.bool_]] = None) -> npt.NDArray[np.int64]:
     """Block number of each sample: it grows by one wherever any column of ``labels`` (n, k) changes, and at
     the samples where ``breaks`` is set (e.g. the first sample of the next file)."""
     if len(labels) == 0:
         return np.zeros(0, dtype=np.int64)
-    same = ((labels[1:] == labels[:-1]) | (np.isnan(labels[1:]) & np.isnan(labels[:-1]))).all(axis=1)
+    same = _same_rows(labels[1:], labels[:-1])
     if breaks is not None:
         same &= ~breaks[1:]
     return np.concatenate([[0], np.cumsum(~same)]).astype(np.int64)
@@ -124,6 +140,45 @@ def time_gaps(t: Array) -> npt.NDArray[np.bool_]:
     return np.concatenate([[False], (step > limit) | (step < 0)])
 
 
+def levels_of_blocks(values: Array, segment: npt.NDArray[np.int64], tolerance: float,
+                     min_samples: int = MIN_BLOCK_SAMPLES) -> Optional[Tuple[Array, Array]]:
+    """The nominal levels of a channel that a rig held constant through each recorded block, and the level of
+    each sample's block; None when the data are not recorded that way.
+
+    The medians of the blocks (``segment`` numbers, each at least ``min_samples`` long) are sorted and split
+    into clusters wherever two neighbours lie more than ``tolerance`` apart; each level is the median of its
+    cluster's block medians. A sample carries its block's level: the channel may wander inside the block (the
+    load follows the forces on a rig by +-10 %) without leaving it. None if fewer than
+    :data:`MIN_BLOCKS` blocks are long enough, or if a block holds several conditions (more than 10 % of its
+    samples farther than :func:`wander` from its median).
+    """
+    ids, start, counts = np.unique(segment, return_index=True, return_counts=True)
+    long = counts >= min_samples
+    if long.sum() < MIN_BLOCKS:
+        return None
+    order = np.argsort(segment, kind="stable")
+    parts = np.split(values[order], np.cumsum(counts)[:-1])
+    medians = np.array([np.median(part[np.isfinite(part)]) if np.isfinite(part).any() else np.nan
+                        for part in parts])
+    for part, median, is_long in zip(parts, medians, long):
+        if is_long and np.mean(np.abs(part - median) > wander(median, tolerance)) > 0.1:
+            return None
+    held = np.sort(medians[long & np.isfinite(medians)])
+    if held.size == 0:
+        return None
+    clusters = np.split(held, np.flatnonzero(np.diff(held) > tolerance) + 1)
+    levels = np.array([float(np.median(c)) for c in clusters])
+    nearest = levels[np.argmin(np.abs(medians[:, None] - levels[None, :]), axis=1)]
+    block_level = np.where(long & (np.abs(medians - nearest) <= tolerance), nearest, np.nan)
+    return levels, block_level[np.searchsorted(ids, segment)]
+
+
+def wander(level: Array, tolerance: float) -> Array:
+    """How far a sample may lie from the level of the block it belongs to: twice the tolerance, or a fifth of
+    the level, whichever is larger (a rig's load follows the forces by up to about 10 %)."""
+    return np.maximum(2.0 * tolerance, 0.2 * np.abs(level))
+
+
 def condition(
     dataset: Dataset,
     *,
@@ -136,12 +191,18 @@ def condition(
 ) -> Dataset:
     """Label every sample with its nominal condition and drop warm-up, transients and unsettled samples.
 
+    Levels are found per file (the ``file`` channel of a join) and channel: from the medians of the blocks the
+    rig held (:func:`levels_of_blocks`) where the recording is cut into blocks by gaps in time, else as the dense
+    modes of the histogram (:func:`find_levels`). If more than :data:`WARN_FRACTION` of the samples are dropped
+    (not counting the warm-up asked for), a :class:`DataWarning` says how many for each reason.
+
     Parameters
     ----------
     dataset : measured data; ``fz`` is required, ``gamma``, ``p``, ``vx`` are labelled when present.
-    tolerances : how far a sample may lie from its nominal level.
-    settle_time : samples less than this time [s] after a change of nominal condition are dropped
-        (needs the ``t`` channel; without it the first 1 % of each block is dropped instead).
+    tolerances : how far a sample may lie from its nominal level (and two levels from each other).
+    settle_time : samples less than this time [s] after a change of nominal condition within a recording are
+        dropped (needs the ``t`` channel; without it the first 1 % of each block is dropped instead). A block
+        that starts after a gap in time starts settled: the rig cut the transition out.
     warmup_time : samples in the first ``warmup_time`` seconds of the data are dropped [s].
     warmup_blocks : the first this many condition blocks (e.g. a warm-up sweep) are dropped.
     downsample : keep every ``downsample``-th of the remaining samples (decimation; 1 keeps all).
@@ -150,8 +211,8 @@ def condition(
 
     Returns
     -------
-    A Dataset with the channels ``<name>_nom`` for each condition channel present and ``block``, and one
-    note per dropping step saying how many samples it removed.
+    A Dataset with the channels ``<name>_nom`` for each condition channel present and ``block``, the levels
+    found (:attr:`Dataset.levels`), what was dropped (:attr:`Dataset.dropped`) and one note per step.
     """
     if downsample < 1:
         raise DataError(f"downsample must be >= 1, got {downsample}")
@@ -162,48 +223,81 @@ def condition(
     n0 = len(dataset)
     keep = np.ones(n0, dtype=bool)
     notes: List[str] = []
+    dropped: List[Dropped] = []
     speed = dataset.get("vx", MIN_SPEED)
     fz = dataset["fz"]
     moving = np.isfinite(fz) & (np.abs(speed) >= MIN_SPEED)
+    files = dataset.files()
+    gaps = time_gaps(dataset["t"]) if "t" in dataset else np.zeros(n0, dtype=bool)
+    gaps |= np.diff(files, prepend=files[:1]) != 0
+    segment = np.cumsum(gaps).astype(np.int64)
+    sources = dataset.source.split(", ") if "file" in dataset else [dataset.source]
     present = [c for c in CONDITION_CHANNELS if c in dataset]
-    nominal: Dict[str, Array] = {}
-    for channel in present:
-        values = dataset[channel]
-        tol = tolerances.of(channel, values[moving])
-        levels = find_levels(values[moving], tol)
-        if channel == "fz":
-            levels = levels[levels > MIN_LOAD_FRACTION * (levels.max() if levels.size else 0.0)]
-        nominal[channel] = label(values, levels, tol)
-        notes.append(f"{channel}: {len(levels)} levels {_levels_text(channel, levels)}")
+    nominal: Dict[str, Array] = {c: np.full(n0, np.nan) for c in present}
+    found: List[LevelSet] = []
+    for index in np.unique(files):
+        in_file = files == index
+        for channel in present:
+            values = dataset[channel]
+            tol = tolerances.of(channel, values[moving])
+            part = in_file & moving
+            by_blocks = levels_of_blocks(np.where(part, values, np.nan)[in_file], segment[in_file], tol) \
+                if "t" in dataset else None
+            if by_blocks is not None:
+                levels, level = by_blocks
+                labels = np.where(np.abs(values[in_file] - level) <= wander(level, tol), level, np.nan)
+                method = "blocks"
+            else:
+                levels = find_levels(values[part], tol)
+                labels = label(values[in_file], levels, tol)
+                method = "histogram"
+            if channel == "fz":
+                top = levels.max() if levels.size else 0.0
+                levels = levels[levels > MIN_LOAD_FRACTION * top]
+                labels = np.where(labels > MIN_LOAD_FRACTION * top, labels, np.nan)
+            nominal[channel][in_file] = labels
+            source = sources[int(index)] if int(index) < len(sources) else dataset.source
+            found.append(LevelSet(source, channel, tuple(float(v) for v in levels), method))
+            notes.append(f"{source}: {channel}: {len(levels)} levels {_levels_text(channel, levels)} ({method})")
     table = np.column_stack([nominal[c] for c in present])
-    block = blocks(table, time_gaps(dataset["t"]) if "t" in dataset else None)
-    settled = moving & ~np.isnan(table).any(axis=1)
-    _drop(keep, ~settled, "off every nominal level or not rolling", notes)
+    block = blocks(table, gaps)
+    _drop(keep, ~moving, f"not rolling (V_x < {MIN_SPEED:g} m/s) or without a load", dropped)
+    _drop(keep, np.isnan(table).any(axis=1), "off every nominal level (or the block's level)", dropped)
     if "t" in dataset:
         t = dataset["t"]
-        starts = np.flatnonzero(np.diff(block, prepend=-1))
-        since = t - t[starts][np.searchsorted(starts, np.arange(n0), side="right") - 1]
-        _drop(keep, since < settle_time, f"within {settle_time:g} s of a change of condition", notes)
-        if warmup_time > 0:
-            _drop(keep, t - t[0] < warmup_time, f"in the first {warmup_time:g} s (warm-up)", notes)
+        changed = np.flatnonzero(np.concatenate([[False], ~_same_rows(table[1:], table[:-1])]) & ~gaps)
+        last = np.searchsorted(changed, np.arange(n0), side="right") - 1
+        since = np.where(last >= 0, t - t[changed[np.maximum(last, 0)]], np.inf) if changed.size else np.inf
+        _drop(keep, since < settle_time, f"within {settle_time:g} s of a change of condition", dropped)
     else:
         counts = np.bincount(block)
         starts = np.flatnonzero(np.diff(block, prepend=-1))
         position = np.arange(n0) - starts[block]
-        _drop(keep, position < 0.01 * counts[block], "in the first 1 % of each block (no time channel)", notes)
+        _drop(keep, position < 0.01 * counts[block], "in the first 1 % of each block (no time channel)", dropped)
+    lost = n0 - int(keep.sum())
+    if n0 and lost > WARN_FRACTION * n0:
+        reasons = "; ".join(f"{d.samples} {d.reason}" for d in dropped if d.samples)
+        warnings.warn(f"{dataset.source}: conditioning dropped {lost} of {n0} samples ({100 * lost / n0:.0f} %): "
+                      f"{reasons}", DataWarning, stacklevel=2)
+    if warmup_time > 0 and "t" in dataset:
+        t = dataset["t"]
+        _drop(keep, t - t[0] < warmup_time, f"in the first {warmup_time:g} s (warm-up, as asked)", dropped)
     if warmup_blocks > 0:
         valid_blocks = np.unique(block[keep])
         first = valid_blocks[:warmup_blocks]
-        _drop(keep, np.isin(block, first), f"in the first {warmup_blocks} condition block(s) (warm-up)", notes)
+        _drop(keep, np.isin(block, first), f"in the first {warmup_blocks} condition block(s) (warm-up, as asked)",
+              dropped)
     channels = {f"{c}_nom": nominal[c] for c in present}
     channels["block"] = block.astype(np.float64)
     out = dataset.with_channels(channels).select(np.flatnonzero(keep))
+    out = replace(out, levels=tuple(found), dropped=tuple(dropped), samples_read=n0)
     if drift == "reference":
         out = compensate_drift(out)
     if downsample > 1:
         index = np.arange(0, len(out), downsample)
         notes.append(f"decimated by {downsample}: {len(index)} of {len(out)} samples kept")
         out = out.select(index)
+    notes += [f"{d.samples} samples dropped {d.reason}" for d in dropped]
     for note in notes:
         out = out.with_note(f"conditioning: {note}")
     return out.with_note(f"conditioning: {len(out)} of {n0} samples kept")
@@ -334,11 +428,11 @@ def _binned_difference(slip: Array, values: Array, later: Array, first: Array, e
     return float(np.nanmean(difference)) if np.isfinite(difference).any() else float("nan")
 
 
-def _drop(keep: npt.NDArray[np.bool_], mask: npt.NDArray[np.bool_], why: str, notes: List[str]) -> None:
-    """Clear ``keep`` where ``mask``; note how many samples that removed."""
+def _drop(keep: npt.NDArray[np.bool_], mask: npt.NDArray[np.bool_], why: str, dropped: List[Dropped]) -> None:
+    """Clear ``keep`` where ``mask``; record how many samples that removed."""
     removed = int((keep & mask).sum())
     keep &= ~mask
-    notes.append(f"{removed} samples dropped {why}")
+    dropped.append(Dropped(why, removed))
 
 
 def _levels_text(channel: str, levels: Array) -> str:

@@ -32,7 +32,7 @@ import csv
 import math
 import os
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
@@ -120,11 +120,48 @@ def to_si(values: Array, unit: str, kind: str, where: str) -> Array:
     return values * factor
 
 
+@dataclass(frozen=True)
+class Refused:
+    """A channel a reader did not use because no rolling tyre can have measured it."""
+
+    def __str__(self) -> str:
+        return f"{self.source}: channel {self.channel} refused: {self.reason}"
+
+    source: str
+    """The file."""
+    channel: str
+    """The file's channel name (e.g. "SR", "RE")."""
+    reason: str
+    """What is implausible about it, with the values found."""
+
+
+@dataclass(frozen=True)
+class LevelSet:
+    """The nominal levels conditioning found for one condition channel of one file."""
+
+    source: str
+    channel: str
+    """Dataset channel ("fz", "gamma", "p", "vx")."""
+    levels: Tuple[float, ...]
+    """The levels, ascending [SI]."""
+    method: str
+    """How they were found: "blocks" (medians of the blocks the rig held) or "histogram" (dense modes)."""
+
+
+@dataclass(frozen=True)
+class Dropped:
+    """Samples conditioning dropped for one reason."""
+
+    reason: str
+    samples: int
+
+
 @dataclass(eq=False)
 class Dataset:
     """Measured channels, one float64 array each, all of one length; ISO-W axes, SI units (see :data:`CHANNELS`).
 
-    Channels beyond :data:`CHANNELS` may be added by conditioning (``fz_nom``, ``gamma_nom``, ... and ``block``).
+    Channels beyond :data:`CHANNELS` may be added by conditioning (``fz_nom``, ``gamma_nom``, ... and ``block``)
+    and by joining files (``file``, the index of the file each sample came from).
     """
 
     channels: Dict[str, Array]
@@ -133,6 +170,16 @@ class Dataset:
     """Where the data came from (file names, joined by ", ")."""
     notes: Tuple[str, ...] = field(default_factory=tuple)
     """What readers and conditioning did or assumed, one sentence each."""
+    tyre_id: str = ""
+    """The tyre as the file names it (e.g. "Hoosier 43075 16x7.5-10 R25B"), "" if it does not."""
+    refused: Tuple[Refused, ...] = field(default_factory=tuple)
+    """Channels the readers refused (:func:`implausible`)."""
+    levels: Tuple[LevelSet, ...] = field(default_factory=tuple)
+    """The nominal levels conditioning found, per file and channel."""
+    dropped: Tuple[Dropped, ...] = field(default_factory=tuple)
+    """What conditioning dropped, per reason."""
+    samples_read: int = 0
+    """Samples before conditioning (0: not conditioned)."""
 
     def __post_init__(self) -> None:
         lengths = {len(v) for v in self.channels.values()}
@@ -163,28 +210,33 @@ class Dataset:
 
     def select(self, mask: npt.ArrayLike) -> Dataset:
         """A new dataset with the samples where ``mask`` (boolean array or index array) selects."""
-        return Dataset({k: v[mask] for k, v in self.channels.items()}, self.source, self.notes)
+        return replace(self, channels={k: v[mask] for k, v in self.channels.items()})
 
     def with_channels(self, channels: Mapping[str, npt.ArrayLike], note: Optional[str] = None) -> Dataset:
         """A new dataset with ``channels`` added or replaced (and ``note`` appended to the notes)."""
         merged = dict(self.channels)
         merged.update({k: np.asarray(v, dtype=np.float64) for k, v in channels.items()})
-        return Dataset(merged, self.source, self.notes + ((note,) if note else ()))
+        return replace(self, channels=merged, notes=self.notes + ((note,) if note else ()))
 
     def with_note(self, note: str) -> Dataset:
         """The same samples with ``note`` appended."""
-        return Dataset(self.channels, self.source, self.notes + (note,))
+        return replace(self, notes=self.notes + (note,))
+
+    def files(self) -> Array:
+        """The index of the file of each sample (the ``file`` channel of a join; 0 everywhere without one)."""
+        return self.get("file", 0.0)
 
     @classmethod
     def concat(cls, datasets: Sequence[Dataset]) -> Dataset:
         """The samples of every dataset, one after the other, with the channels all of them have.
 
-        Time ``t`` is made continuous (each dataset's time offset to follow the previous one), so
-        time windows of conditioning keep working on the joined data.
+        Time ``t`` is made continuous (each dataset's time offset to follow the previous one, after a gap of one
+        second), so time windows of conditioning keep working on the joined data; the channel ``file`` holds the
+        index of the dataset each sample came from.
         """
         if not datasets:
             raise DataError("no datasets to join")
-        common = [k for k in datasets[0].names if all(k in d for d in datasets)]
+        common = [k for k in datasets[0].names if all(k in d for d in datasets) and k != "file"]
         parts: Dict[str, List[Array]] = {k: [] for k in common}
         offset = 0.0
         for d in datasets:
@@ -198,10 +250,76 @@ class Dataset:
         notes: Tuple[str, ...] = ()
         for d in datasets:
             notes += d.notes
-        dropped = sorted({k for d in datasets for k in d.names} - set(common))
+        dropped = sorted({k for d in datasets for k in d.names} - set(common) - {"file"})
         if dropped:
             notes += (f"channels not in every file were left out: {', '.join(dropped)}",)
-        return cls({k: np.concatenate(v) for k, v in parts.items()}, ", ".join(d.source for d in datasets), notes)
+        joined = {k: np.concatenate(v) for k, v in parts.items()}
+        joined["file"] = np.concatenate([np.full(len(d), float(i)) for i, d in enumerate(datasets)])
+        ids = [d.tyre_id for d in datasets if d.tyre_id]
+        return cls(joined, ", ".join(d.source for d in datasets), notes, tyre_id=ids[0] if ids else "",
+                   refused=tuple(r for d in datasets for r in d.refused))
+
+
+ROLLING_SPEED = 2.0
+"""Samples at least this fast [m/s] are the rolling samples that :func:`implausible` judges."""
+RADIUS_RANGE = (0.1, 2.0)
+"""Radii a tyre can have [m]; a radius channel outside it on more than :data:`IMPLAUSIBLE_FRACTION` is refused."""
+IMPLAUSIBLE_FRACTION = 0.05
+"""Fraction of the rolling samples beyond which an impossible value refuses the whole channel."""
+VARYING = ("omega", "kappa", "rl", "re", "fx", "fy", "mz", "mx", "my")
+"""Channels that vary whenever a rig measures them: constant, they were blanked."""
+MIN_CONSTANT_SAMPLES = 100
+"""Samples a channel needs before :func:`implausible` calls it constant (blanked) rather than just steady."""
+
+
+def implausible(channel: str, values: Array, vx: Optional[Array]) -> str:
+    """Why ``values`` of the Dataset ``channel`` (SI) cannot have been measured on a rolling tyre, or "".
+
+    Refused: a channel that is mostly not finite; one of :data:`VARYING` that is constant over at least
+    :data:`MIN_CONSTANT_SAMPLES` samples; a radius outside
+    :data:`RADIUS_RANGE`, a slip ratio with |kappa| >= 0.9 (a wheel locked or stopped: -1 is what a rig writes when
+    its wheel-speed channel is blanked) or a wheel speed giving V_x / Omega outside :data:`RADIUS_RANGE`, each on
+    more than :data:`IMPLAUSIBLE_FRACTION` of the rolling samples (V_x >= :data:`ROLLING_SPEED`).
+    """
+    finite = np.isfinite(values)
+    if not values.size:
+        return "no samples"
+    if finite.mean() < 0.5:
+        return f"{100 * (1 - finite.mean()):.0f} % of the samples are not finite"
+    if channel in VARYING and finite.sum() >= MIN_CONSTANT_SAMPLES and np.ptp(values[finite]) == 0:
+        return f"constant at {values[finite][0]:.6g}"
+    rolling = finite & (np.abs(vx) >= ROLLING_SPEED) if vx is not None else finite
+    if not rolling.any():
+        return ""
+    x = values[rolling]
+    lo, hi = RADIUS_RANGE
+    if channel in ("rl", "re"):
+        bad, what = (x < lo) | (x > hi), f"outside {lo:g}-{hi:g} m"
+    elif channel == "kappa":
+        bad, what = np.abs(x) >= 0.9, "at |kappa| >= 0.9 (wheel stopped)"
+    elif channel == "omega" and vx is not None:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            radius = np.abs(vx[rolling] / x)
+        bad, what = ~((radius >= lo) & (radius <= hi)), f"with V_x / Omega outside {lo:g}-{hi:g} m (no wheel speed)"
+    else:
+        return ""
+    if bad.mean() <= IMPLAUSIBLE_FRACTION:
+        return ""
+    low, high = np.percentile(x, [0.5, 99.5])
+    return f"{100 * bad.mean():.0f} % of the rolling samples {what}; 0.5..99.5 % range {low:.4g} .. {high:.4g}"
+
+
+def _screen(source: str, out: Dict[str, Array], names: Mapping[str, str]) -> Tuple[Refused, ...]:
+    """Remove from ``out`` (Dataset channels, SI) every channel :func:`implausible` refuses; ``names`` gives the
+    file's name of each Dataset channel. Returns what was refused."""
+    vx = out.get("vx")
+    refused = []
+    for channel in list(out):
+        why = implausible(channel, out[channel], vx)
+        if why:
+            refused.append(Refused(source, names.get(channel, channel), why))
+            del out[channel]
+    return tuple(refused)
 
 
 # --- Calspan TIRF / FSAE TTC --------------------------------------------------------------------------------
@@ -237,40 +355,63 @@ TTC_SI_UNITS: Dict[str, str] = {
 """Units of the metric TTC release, used only for a .mat file without a ``channel`` unit table."""
 
 
-def _from_ttc(
-    source: str, columns: Mapping[str, Array], units: Mapping[str, str], slip: str, notes: Tuple[str, ...]
-) -> Dataset:
-    """A Dataset from TTC channels (SAE axes) with their units; ``slip`` is the TTC channel read as kappa."""
-    if slip not in columns:
-        alternatives = [k for k in ("SR", "SL") if k in columns]
-        if alternatives:
-            notes += (f"{source}: slip channel {slip} absent, kappa read from {alternatives[0]}",)
-            slip = alternatives[0]
-        else:
-            notes += (f"{source}: no slip ratio channel (SR or SL): kappa taken as 0",)
-    mapping = dict(TTC_CHANNELS)
-    mapping.pop("SR")
-    mapping[slip] = ("kappa", 1.0)
-    out: Dict[str, Array] = {}
-    for name, (channel, sign) in mapping.items():
-        if name not in columns:
-            continue
-        unit = units.get(name, "")
-        out[channel] = sign * to_si(np.asarray(columns[name], dtype=np.float64), unit,
-                                    KIND_OF_CHANNEL[channel], f"{source}: channel {name}")
+SLIP_CHANNELS = {"SL": "the effective rolling radius (the Magic Formula's kappa, 0 where F_x = 0)",
+                 "SR": "the loaded radius (offset from kappa by R_l / R_e - 1 where F_x = 0)"}
+"""The slip ratios of a TTC file: (Omega R / V) - 1 with the radius each is computed from."""
+
+
+def _from_ttc(source: str, columns: Mapping[str, Array], units: Mapping[str, str], slip: str,
+              notes: Tuple[str, ...], tyre_id: str = "") -> Dataset:
+    """A Dataset from TTC channels (SAE axes) with their units; ``slip`` is the TTC channel read as kappa.
+
+    Implausible channels (:func:`implausible`) are refused. If the ``slip`` channel is absent or refused, the
+    other slip ratio is read, and a note says so.
+    """
+    if slip not in SLIP_CHANNELS:
+        raise DataError(f"{source}: slip channel must be one of {', '.join(SLIP_CHANNELS)}, got {slip!r}")
     for required in ("FZ", "SA"):
         if required not in columns:
             raise DataError(f"{source}: no {required} channel; found {', '.join(columns)}")
-    kappa_note = f", kappa from {slip}" if slip in columns else ""
-    return Dataset(out, source, notes + (f"{source}: TTC SAE axes converted to ISO-W{kappa_note}",))
+    mapping = dict(TTC_CHANNELS)
+    del mapping["SR"]
+    converted: Dict[str, Array] = {}
+    names: Dict[str, str] = {}
+    for name, (channel, sign) in list(mapping.items()) + [(k, ("kappa_" + k, 1.0)) for k in SLIP_CHANNELS]:
+        if name in columns:
+            kind = KIND_OF_CHANNEL[channel] if channel in KIND_OF_CHANNEL else "ratio"
+            converted[channel] = sign * to_si(np.asarray(columns[name], dtype=np.float64), units.get(name, ""),
+                                              kind, f"{source}: channel {name}")
+            names[channel] = name
+    slips = {k: converted.pop("kappa_" + k) for k in SLIP_CHANNELS if "kappa_" + k in converted}
+    refused = list(_screen(source, converted, names))
+    for name, values in list(slips.items()):
+        why = implausible("kappa", values, converted.get("vx"))
+        if why:
+            refused.append(Refused(source, name, why))
+            del slips[name]
+    if slip in slips:
+        chosen = slip
+    else:
+        chosen = next(iter(slips), "")
+        why = "refused" if slip in columns else "absent"
+        notes += (f"{source}: slip channel {slip} {why}, "
+                  + (f"kappa read from {chosen}" if chosen else "no other slip ratio: kappa taken as 0"),)
+    if chosen:
+        converted["kappa"] = slips[chosen]
+        notes += (f"{source}: kappa from {chosen}, the slip ratio from {SLIP_CHANNELS[chosen]}",)
+    return Dataset(converted, source, notes + (f"{source}: TTC SAE axes converted to ISO-W",), tyre_id=tyre_id,
+                   refused=tuple(refused))
 
 
-def read_ttc_dat(path: PathLike, *, slip: str = "SR") -> Dataset:
+def read_ttc_dat(path: PathLike, *, slip: str = "SL") -> Dataset:
     """Read a Calspan TTC ASCII run file (.dat): a title line, a line of channel names, a line of units, rows.
 
     Names and units are tab-separated (whitespace also accepted). Units are read from the units line and
     converted to SI (kph, mph, kPa, psi, deg, cm, in, N, lb, N-m, ft-lb are known); SAE axes are converted to
-    ISO-W as the module docstring explains. ``slip`` is the TTC channel read as kappa ("SR" or "SL").
+    ISO-W as the module docstring explains. ``slip`` is the TTC channel read as kappa: "SL" (default, the slip
+    from the effective rolling radius, which is the Magic Formula's kappa) or "SR" (from the loaded radius).
+    Channels no rolling tyre can give (blanked, constant, impossible radii: :func:`implausible`) are refused
+    and listed in :attr:`Dataset.refused`. The title line is the tyre id.
     """
     name = os.fspath(path)
     with open(name, newline="") as f:
@@ -292,7 +433,7 @@ def read_ttc_dat(path: PathLike, *, slip: str = "SR") -> Dataset:
     units = dict(zip(names, unit_fields))
     title = head[names_line - 1].strip() if names_line else ""
     notes = (f"{name}: {title}",) if title else ()
-    return _from_ttc(name, columns, units, slip, notes)
+    return _from_ttc(name, columns, units, slip, notes, title)
 
 
 def _looks_like_ttc_names(line: str) -> bool:
@@ -313,12 +454,13 @@ def _split_fields(line: str, expected: Optional[int] = None) -> List[str]:
     return fields_
 
 
-def read_ttc_mat(path: PathLike, *, slip: str = "SR") -> Dataset:
+def read_ttc_mat(path: PathLike, *, slip: str = "SL") -> Dataset:
     """Read a Calspan TTC run file in MAT v5 format (.mat): one variable per channel plus metadata.
 
     Units come from the ``channel`` struct (fields ``name`` and ``units``) when present; without it the
-    metric TTC units (:data:`TTC_SI_UNITS`) are assumed and a note says so. ``tireid``, ``testid`` and
-    ``source`` go into the notes. Needs scipy.
+    metric TTC units (:data:`TTC_SI_UNITS`) are assumed and a note says so. ``tireid`` is the tyre id;
+    ``tireid``, ``testid`` and ``source`` go into the notes. ``slip`` and the refused channels as for
+    :func:`read_ttc_dat`. Needs scipy.
     """
     from scipy.io import loadmat
 
@@ -335,7 +477,7 @@ def read_ttc_mat(path: PathLike, *, slip: str = "SR") -> Dataset:
     if not units:
         units = dict(TTC_SI_UNITS)
         notes += (f"{name}: no channel unit table; metric TTC units assumed (kph, kPa, deg, cm, N, N-m)",)
-    return _from_ttc(name, columns, units, slip, notes)
+    return _from_ttc(name, columns, units, slip, notes, _text(raw["tireid"]) if "tireid" in raw else "")
 
 
 def _is_numeric(value: object) -> bool:
@@ -427,7 +569,9 @@ def read_tydex(path: PathLike) -> Dataset:
     notes = (f"{name}: TYDEX W-axis channels, ISO-W already",)
     if skipped:
         notes += (f"{name}: channels not used: {', '.join(skipped)}",)
-    return Dataset(out, name, notes)
+    file_names = {channel: key for key, channel in TYDEX_CHANNELS.items()}
+    refused = _screen(name, out, file_names)
+    return Dataset(out, name, notes, refused=refused)
 
 
 def _tydex_channel(path: str, number: int, text: str) -> Tuple[str, str, float, int]:
@@ -499,7 +643,9 @@ def read_csv(path: PathLike, column_map: Optional[ColumnMap] = None, *, delimite
         out[channel] = table[:, j] * float(factor)
     if "fz" not in out:
         raise DataError(f"{name}: no normal load: map a column to channel 'fz' (ISO-W, > 0 loaded)")
-    return Dataset(out, name, (f"{name}: CSV columns {', '.join(f'{k}<-{v}' for k, v in column_map.items())}",))
+    notes = (f"{name}: CSV columns {', '.join(f'{k}<-{v}' for k, v in column_map.items())}",)
+    refused = _screen(name, out, {k: v if isinstance(v, str) else v[0] for k, v in column_map.items()})
+    return Dataset(out, name, notes, refused=refused)
 
 
 READERS = {".mat": read_ttc_mat, ".dat": read_ttc_dat, ".tdx": read_tydex, ".csv": read_csv}

@@ -22,8 +22,8 @@ from tyrekit import _core
 from tyrekit.fit.condition import condition_groups, free_rolling, longitudinal_sweeps
 from tyrekit.fit.data import Array, Dataset
 from tyrekit.fit.report import FitReport, stage_metrics
-from tyrekit.fit.stages import (ALTERNATIVES, BOUNDS, CONSTRAINTS, NEEDS, REFITS, STAGE_NAMES, STAGES, Levels, Stage,
-                                stage)
+from tyrekit.fit.stages import (ALTERNATIVES, BOUNDS, CONSTRAINTS, NEEDS, REFITS, STAGE_NAMES, STAGES, Constraint,
+                                Levels, Stage, stage)
 from tyrekit.fit.start import generic_start, seeds_for, set_ranges
 from tyrekit.tyre import PARAMETERS, PathLike, Tyre, parse_tir, read_tir
 
@@ -45,6 +45,14 @@ FTOL = 1e-7
 drive/brake pair crept on for 477 iterations (68 s) without a visible gain; the recovery tests end the same at
 1e-7, while 1e-6 stopped one of them early (F_y 0.77 -> 2.1 % of its peak)."""
 OUTPUT_INDEX = {name: i for i, name in enumerate(_core.OUTPUT_NAMES)}
+REFINED_STAGES = ("fx0", "fy0", "mz0", "fx", "fy", "mz")
+"""Stages whose fitted parameters the refinement (:func:`refine`) fits again, all together."""
+REFINE_TARGETS: Tuple[Tuple[str, Tuple[str, ...]], ...] = (("side-slip", ("fy", "mz")),
+                                                          ("slip-ratio", ("fx", "fy", "mz")))
+"""Per kind of sweep, the channels the refinement compares. F_x of the side-slip sweeps of a free-rolling tyre is
+left out: it is the rolling resistance and the rig's offset more than the model's longitudinal force."""
+REFINE_ITERATIONS = 30
+"""Most residual evaluations of the refinement's optimiser (each iteration also takes a Jacobian)."""
 
 
 @dataclass(frozen=True)
@@ -178,6 +186,9 @@ def fit(
     max_iterations: int = 150,
     alpha_pure: float = math.radians(1.0),
     kappa_pure: float = 0.02,
+    refine: bool = True,
+    refine_samples: int = 40000,
+    size: Optional[str] = None,
 ) -> FitResult:
     """Fit Magic Formula parameters to measured data, stage by stage.
 
@@ -200,6 +211,11 @@ def fit(
         that need no load, camber or pressure steps, then all of its free parameters).
     alpha_pure : |alpha| up to which a sample counts as pure longitudinal slip [rad].
     kappa_pure : |kappa| up to which a sample counts as pure side slip [-].
+    refine : after the force and moment stages, fit all their parameters again together on F_x, F_y and M_z of
+        every kind of sweep (:func:`refine`), before the M_x and M_y stages.
+    refine_samples : largest number of samples the refinement fits (an even subset of all when there are more).
+    size : tyre size ("16x7.5-10", "205/60R15") or unloaded radius [m] for the generic start's UNLOADED_RADIUS
+        (:func:`tyrekit.fit.start.generic_start`); ignored with ``start``.
 
     Returns
     -------
@@ -220,19 +236,18 @@ def fit(
     notes: List[str] = []
     dataset = free_rolling(dataset, kappa_pure)
     if start is None:
-        tyre, start_notes = generic_start(dataset)
+        tyre, start_notes = generic_start(dataset, size)
         notes += [f"start: {n}" for n in start_notes]
     else:
         tyre = parse_tir(start.to_tir_string(), "start")
         set_ranges(tyre, dataset)
     outcomes: List[StageOutcome] = []
-    for st in STAGES:
-        if st.name not in wanted:
-            continue
+
+    def run(st: Stage) -> None:
         outcomes.append(_run_stage(least_squares, st, tyre, dataset, start is None, fixed_set, all_bounds, loss,
                                    progress, f_scale, max_samples, max_iterations, alpha_pure, kappa_pure))
         if outcomes[-1].skipped:
-            continue
+            return
         for name, domain in REFITS.get(st.name, ()):
             done = next((i for i, o in enumerate(outcomes) if o.stage == name and not o.skipped), None)
             if done is not None:
@@ -240,6 +255,16 @@ def fit(
                                    fixed_set | set(outcomes[done].passed_over), all_bounds, loss, progress, f_scale,
                                    max_samples, max_iterations, alpha_pure, kappa_pure)
                 outcomes[done] = _refitted(outcomes[done], again, st.name)
+
+    for st in STAGES:
+        if st.name in wanted and st.name in REFINED_STAGES:
+            run(st)
+    if refine and any(name in REFINED_STAGES for name in wanted):
+        outcomes.append(_refine(least_squares, tyre, dataset, outcomes, all_bounds, loss, progress, f_scale,
+                                refine_samples))
+    for st in STAGES:
+        if st.name in wanted and st.name not in REFINED_STAGES:
+            run(st)
     metrics = tuple(m for st in STAGES if st.name in wanted
                     for m in stage_metrics(st, dataset, domain_mask(dataset, st.domain, alpha_pure, kappa_pure),
                                            lambda d, c: _outputs(tyre, d, (c,))[0]))
@@ -272,6 +297,81 @@ def _refitted(first: StageOutcome, again: StageOutcome, after: str) -> StageOutc
     return replace(first, iterations=first.iterations + again.iterations, nfev=first.nfev + again.nfev,
                    cost_end=again.cost_end, seconds=first.seconds + again.seconds,
                    message=f"{again.message} (refitted after {after})")
+
+
+def sweep_kinds(data: Dataset) -> List[Tuple[str, Array]]:
+    """(kind, mask) of the samples of each kind of sweep present: "side-slip" and "slip-ratio" sweeps
+    (:func:`tyrekit.fit.condition.longitudinal_sweeps`)."""
+    sweeps = longitudinal_sweeps(data) if len(data) else np.zeros(0, dtype=bool)
+    return [(kind, mask) for kind, mask in (("side-slip", ~sweeps), ("slip-ratio", sweeps)) if mask.any()]
+
+
+def _refine(least_squares: Callable[..., object], tyre: Tyre, dataset: Dataset, outcomes: Sequence[StageOutcome],
+            bounds: Mapping[str, Tuple[float, float]], loss: str, progress: Optional[ProgressCallback],
+            f_scale: float, max_samples: int) -> StageOutcome:
+    """Fit every parameter of the stages :data:`REFINED_STAGES` fitted, all together, in place on ``tyre``.
+
+    The stages fit one channel at a time on the samples of their domain (a subset of at most ``max_samples``
+    each), so a later stage cannot correct what an earlier one absorbed: M_z keeps the F_y0 curve, whose
+    parameters were fitted to F_y alone; F_x0 sees only the sweeps at alpha ~ 0. Here the residuals are those of
+    every channel of :data:`REFINE_TARGETS` on every sample (an even subset of at most ``max_samples``), each
+    group of (kind of sweep, channel) weighted by 1 / (its RMS error at the start x sqrt(its samples)), so
+    that each group counts the same and the cost is the sum of the groups' relative mean squares: the fit cannot
+    buy F_x with M_z. Every stage's constraints hold, at the levels of all the data.
+    """
+    clock = time.perf_counter()
+    title = "all force and moment parameters together"
+    fitted = [k for o in outcomes if o.stage in REFINED_STAGES and not o.skipped for k in o.fitted]
+    free = list(dict.fromkeys(fitted))
+    if not free:
+        return StageOutcome("refine", title, (), (), len(dataset), 0, 0, 0, math.nan, math.nan, 0.0,
+                            skipped="no force or moment stage was fitted")
+    data = dataset.select(np.unique(np.linspace(0, len(dataset) - 1, max_samples).astype(int))) \
+        if len(dataset) > max_samples else dataset
+    model = _Inputs(data, tyre).evaluate(tyre)
+    groups: List[Tuple[str, Array, float]] = []
+    for kind, mask in sweep_kinds(data):
+        for channel in dict(REFINE_TARGETS)[kind]:
+            if channel not in data:
+                continue
+            inside = mask & np.isfinite(data[channel])
+            if inside.sum() < MIN_SAMPLES:
+                continue
+            error = float(np.sqrt(np.mean((model[inside, OUTPUT_INDEX[channel]] - data[channel][inside]) ** 2)))
+            groups.append((channel, inside, error))
+    if not groups:
+        return StageOutcome("refine", title, (), (), len(data), 0, 0, 0, math.nan, math.nan, 0.0,
+                            skipped="no channel to compare")
+    typical = float(np.exp(np.mean([np.log(max(e, 1e-12) / _peak(data[c])) for c, _, e in groups])))
+    targets = []
+    for channel, inside, error in groups:
+        weight = typical * math.sqrt(len(data) / (len(groups) * inside.sum())) / max(error, 1e-12)
+        targets.append((channel, np.where(inside, weight, 0.0)))
+    levels = levels_of(data, tyre.params["FNOMIN"])
+    constraints = tuple(c for name in REFINED_STAGES for c in CONSTRAINTS.get(name, ()))
+    if progress is not None:
+        progress(Progress("refine", "start", 0, 0, math.nan,
+                          f"refine {title}: {len(free)} parameters, {len(data)} of {len(dataset)} samples, "
+                          f"{len(groups)} channel groups"))
+    problem = _Problem("refine", tyre, data, targets, free, levels, bounds, constraints, progress, 0, 0)
+    x0 = problem.start()
+    with _single_threaded_blas():
+        result = least_squares(problem.residuals, x0, jac=problem.jacobian, bounds=problem.bounds(), method="trf",
+                               loss=loss, f_scale=f_scale, x_scale="jac",
+                               max_nfev=REFINE_ITERATIONS, ftol=FTOL, xtol=1e-9, gtol=1e-9)
+    problem.set(result.x)
+    outcome = StageOutcome("refine", title, tuple(free), (), len(dataset), len(data), problem.iterations,
+                           problem.nfev, problem.initial_cost, problem.cost(result.x), time.perf_counter() - clock,
+                           message=str(result.message))
+    if progress is not None:
+        progress(Progress("refine", "done", outcome.iterations, outcome.nfev, outcome.cost_end, outcome.message))
+    return outcome
+
+
+def _peak(values: Array) -> float:
+    """The 99th percentile of |values|: the scale of a channel's residuals (at least 1e-9)."""
+    finite = values[np.isfinite(values)]
+    return max(float(np.percentile(np.abs(finite), 99)), 1e-9) if finite.size else 1.0
 
 
 def _skip(st: Stage, samples: int, why: str) -> StageOutcome:
@@ -358,8 +458,10 @@ def _fit_passes(least_squares: Callable[..., object], st: Stage, tyre: Tyre, dat
     basic = [k for k in free if k not in NEEDS]
     passes = ([basic] if 0 < len(basic) < len(free) else []) + [free]
     initial_cost = math.nan
+    targets = [(st.channel, np.full(len(data), 1.0 / _peak(data[st.channel])))]
     for group in passes:
-        problem = _Problem(st, tyre, data, group, levels, bounds, progress, counts[0], counts[1])
+        problem = _Problem(st.name, tyre, data, targets, group, levels, bounds, CONSTRAINTS.get(st.name, ()), progress,
+                           counts[0], counts[1])
         x0 = problem.start()
         initial_cost = problem.initial_cost if math.isnan(initial_cost) else initial_cost
         with _single_threaded_blas():
@@ -382,21 +484,28 @@ def _single_threaded_blas() -> ContextManager[object]:
 
 
 class _Problem:
-    """The least-squares problem of one stage: scaled residuals, constraint penalties, Jacobian."""
+    """A least-squares problem over the compiled model: weighted residuals of one or more measured channels,
+    constraint penalties, and the forward-difference Jacobian.
 
-    def __init__(self, st: Stage, tyre: Tyre, data: Dataset, free: List[str], levels: Levels,
-                 bounds: Mapping[str, Tuple[float, float]], progress: Optional[ProgressCallback],
+    ``targets`` are (channel, weight per sample) pairs; the residual of a sample is (model - measured) x weight,
+    and a sample whose measurement is not finite has none (weight 0).
+    """
+
+    def __init__(self, name: str, tyre: Tyre, data: Dataset, targets: Sequence[Tuple[str, Array]],
+                 free: List[str], levels: Levels, bounds: Mapping[str, Tuple[float, float]],
+                 constraints: Sequence[Tuple[str, Constraint]], progress: Optional[ProgressCallback],
                  iterations: int, nfev: int) -> None:
-        self.stage = st
+        self.name = name
         self.tyre = tyre
         self.params = tyre.params
         self.free = free
         self.levels = levels
         self.limits = [bounds.get(k, (-math.inf, math.inf)) for k in free]
         self.inputs = _Inputs(data, tyre)
-        self.measured = data[st.channel]
-        self.scale = max(float(np.percentile(np.abs(self.measured), 99)), 1e-9)
-        self.column = OUTPUT_INDEX[st.channel]
+        self.columns = [OUTPUT_INDEX[channel] for channel, _ in targets]
+        self.measured = [np.nan_to_num(data[channel]) for channel, _ in targets]
+        self.weights = [np.where(np.isfinite(data[channel]), w, 0.0) for channel, w in targets]
+        self.constraints = constraints
         self.penalty = PENALTY_WEIGHT * math.sqrt(len(data))
         self.nfev = nfev
         self.iterations = iterations
@@ -427,12 +536,12 @@ class _Problem:
             return self._last[1]
         self.set(x)
         self.nfev += 1
-        model = self.inputs.evaluate(self.tyre)[:, self.column]
-        r = (model - self.measured) / self.scale
+        table = self.inputs.evaluate(self.tyre)
+        parts = [(table[:, c] - m) * w for c, m, w in zip(self.columns, self.measured, self.weights)]
+        r = np.concatenate(parts) if len(parts) > 1 else parts[0]
         r = np.where(np.isfinite(r), r, 10.0)
-        constraints = CONSTRAINTS.get(self.stage.name, ())
-        if constraints:
-            g = np.concatenate([np.ravel(c(self.params, self.levels)) for _, c in constraints])
+        if self.constraints:
+            g = np.concatenate([np.ravel(c(self.params, self.levels)) for _, c in self.constraints])
             r = np.concatenate([r, self.penalty * np.minimum(g, 0.0)])
         self._last = (key, r)
         return r
@@ -454,8 +563,7 @@ class _Problem:
         self.residuals(x)
         self.iterations += 1
         if self.progress is not None:
-            self.progress(Progress(self.stage.name, "iteration", self.iterations, self.nfev,
-                                   float(0.5 * np.sum(r0 ** 2))))
+            self.progress(Progress(self.name, "iteration", self.iterations, self.nfev, float(0.5 * np.sum(r0 ** 2))))
         return jac
 
 

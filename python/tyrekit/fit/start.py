@@ -9,24 +9,27 @@ camber and pressure terms start at zero and the optimiser finds them.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from typing import Dict, List, Optional, Tuple
 
 import numpy as np
 
 from tyrekit.fit.condition import condition_groups
-from tyrekit.fit.data import Array, Dataset
+from tyrekit.fit.data import INCH, RADIUS_RANGE, Array, Dataset, DataError
 from tyrekit.tyre import Tyre
 
 Seeds = Dict[str, float]
 
 
-def generic_start(data: Dataset) -> Tuple[Tyre, Tuple[str, ...]]:
+def generic_start(data: Dataset, size: Optional[str] = None) -> Tuple[Tyre, Tuple[str, ...]]:
     """A tyre with default parameters whose nominal load, radius, pressure, speed and ranges fit ``data``.
 
-    FNOMIN is the median load, NOMPRES = INFLPRES the median pressure, LONGVL the median speed,
-    UNLOADED_RADIUS the 99.5th percentile of the loaded or effective radius when measured; the *_RANGE
-    limits are set to the span of the data.
+    FNOMIN is the median load, NOMPRES = INFLPRES the median pressure, LONGVL the median speed, and the
+    *_RANGE limits the span of the data (:func:`set_ranges`). UNLOADED_RADIUS, in this order of preference: from
+    ``size`` (a tyre size such as "16x7.5-10" or "205/60R15", or a radius in metres, given by the user); the
+    loaded radius extrapolated to zero load (:func:`radius_at_zero_load`); the size in the data's tyre id;
+    else the default, and the notes say which.
     """
     tyre = Tyre.defaults()
     params = tyre.params
@@ -39,14 +42,67 @@ def generic_start(data: Dataset) -> Tuple[Tyre, Tuple[str, ...]]:
             params[key] = float(np.median(data[channel]))
             notes.append(f"{key} = {params[key]:.6g} (median {channel})")
     params["INFLPRES"] = params["NOMPRES"]
-    radii = [np.percentile(data[c], 99.5) for c in ("rl", "re") if c in data and np.isfinite(data[c]).any()]
-    if radii:
-        params["UNLOADED_RADIUS"] = float(max(radii))
-        notes.append(f"UNLOADED_RADIUS = {params['UNLOADED_RADIUS']:.4g} m (largest measured radius)")
-    else:
-        notes.append(f"UNLOADED_RADIUS = {params['UNLOADED_RADIUS']:.4g} m (default: no radius channel)")
+    radius, why = unloaded_radius(data, size)
+    if radius is not None:
+        params["UNLOADED_RADIUS"] = radius
+    notes.append(f"UNLOADED_RADIUS = {params['UNLOADED_RADIUS']:.4g} m ({why})")
     set_ranges(tyre, data)
     return tyre, tuple(notes)
+
+
+SIZE_INCH = re.compile(r"(\d+(?:\.\d+)?)\s*[xX]\s*(\d+(?:\.\d+)?)\s*[-/]\s*(?:R\s*)?(\d+(?:\.\d+)?)")
+"""An inch size, overall diameter x section width - rim diameter [in] (FSAE "16x7.5-10", "20.5x7.0-13")."""
+SIZE_METRIC = re.compile(r"(\d{3})\s*/\s*(\d{2})\s*Z?R[FT]?\s*(\d{2}(?:\.\d)?)", re.IGNORECASE)
+"""An ISO metric size, section width [mm] / aspect ratio [%] R rim diameter [in] ("205/60R15")."""
+
+
+def radius_from_size(text: str) -> Optional[float]:
+    """The unloaded radius [m] of the first tyre size in ``text``, or None: half the overall diameter of an inch
+    size (16x7.5-10: 8 in), or half the rim plus the section height of a metric size (205/60R15: 0.1905 +
+    0.123 m)."""
+    inch = SIZE_INCH.search(text)
+    if inch:
+        return float(inch.group(1)) * INCH / 2.0
+    metric = SIZE_METRIC.search(text)
+    if metric:
+        return float(metric.group(3)) * INCH / 2.0 + float(metric.group(1)) * 1e-3 * float(metric.group(2)) / 100
+    return None
+
+
+def radius_at_zero_load(data: Dataset) -> Optional[float]:
+    """The loaded radius extrapolated to zero load [m]: the intercept of a straight line through R_l against F_z
+    of the rolling samples; None without an ``rl`` channel, with fewer than two loads, or if the intercept is
+    not a radius (outside 0.1-2 m, or below the largest loaded radius measured)."""
+    if "rl" not in data:
+        return None
+    ok = np.isfinite(data["rl"]) & np.isfinite(data["fz"]) & (data["fz"] > 0)
+    if ok.sum() < 20 or np.ptp(data["fz"][ok]) < 0.2 * np.median(data["fz"][ok]):
+        return None
+    slope, intercept = np.polyfit(data["fz"][ok], data["rl"][ok], 1)
+    lo, hi = RADIUS_RANGE
+    if not (lo <= intercept <= hi and slope < 0 and intercept >= np.percentile(data["rl"][ok], 99)):
+        return None
+    return float(intercept)
+
+
+def unloaded_radius(data: Dataset, size: Optional[str] = None) -> Tuple[Optional[float], str]:
+    """(UNLOADED_RADIUS [m] or None, where it came from) in the order of :func:`generic_start`."""
+    if size is not None:
+        try:
+            value = float(size)
+        except ValueError:
+            value = radius_from_size(size) or math.nan
+        if not RADIUS_RANGE[0] <= value <= RADIUS_RANGE[1]:
+            raise DataError(f"size {size!r}: not a tyre size (16x7.5-10, 205/60R15) or a radius in metres "
+                            f"within {RADIUS_RANGE[0]:g}-{RADIUS_RANGE[1]:g}")
+        return value, f"from the size {size} given"
+    extrapolated = radius_at_zero_load(data)
+    if extrapolated is not None:
+        return extrapolated, "loaded radius extrapolated to zero load"
+    from_id = radius_from_size(data.tyre_id) if data.tyre_id else None
+    if from_id is not None:
+        return from_id, f"from the size in the tyre id {data.tyre_id!r}"
+    return None, "default: no loaded radius measured and no tyre size in the data"
 
 
 def set_ranges(tyre: Tyre, data: Dataset) -> None:
