@@ -6,7 +6,8 @@
 >>> result.write_tir("fitted.tir"); print(result.report.to_text())  # doctest: +SKIP
 >>> fit.write_pdf(result, "report.pdf")                              # doctest: +SKIP
 
-Needs the optional dependencies scipy and matplotlib: ``python -m pip install "tyrekit[fit]"``.
+Needs the optional dependencies scipy and matplotlib (and h5py for MAT v7.3 files): ``python -m pip install
+"tyrekit[fit]"``.
 """
 
 from __future__ import annotations

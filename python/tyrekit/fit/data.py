@@ -33,10 +33,13 @@ import math
 import os
 import re
 from dataclasses import dataclass, field
-from typing import Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import TYPE_CHECKING, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
+
+if TYPE_CHECKING:
+    import h5py
 
 Array = npt.NDArray[np.float64]
 PathLike = Union[str, "os.PathLike[str]"]
@@ -313,29 +316,143 @@ def _split_fields(line: str, expected: Optional[int] = None) -> List[str]:
     return fields_
 
 
+MAT73_HEADER = b"MATLAB 7.3 MAT-file"
+"""How the 128-byte header text of a MAT v7.3 file (in the HDF5 userblock) begins."""
+
+MAT73_CLASSES = ("double", "single", "int8", "uint8", "int16", "uint16", "int32", "uint32", "int64", "uint64",
+                 "logical", "char", "cell", "")
+"""MATLAB_class attributes of the MAT v7.3 datasets read ("" for a dataset written without one)."""
+
+HDF5_SIGNATURE = b"\x89HDF\r\n\x1a\n"
+"""The HDF5 superblock signature: at offset 0, 512, 1024, 2048, ... (after a userblock)."""
+
+
 def read_ttc_mat(path: PathLike, *, slip: str = "SR") -> Dataset:
-    """Read a Calspan TTC run file in MAT v5 format (.mat): one variable per channel plus metadata.
+    """Read a Calspan TTC run file saved by MATLAB (.mat): one variable per channel plus metadata.
 
-    Units come from the ``channel`` struct (fields ``name`` and ``units``) when present; without it the
-    metric TTC units (:data:`TTC_SI_UNITS`) are assumed and a note says so. ``tireid``, ``testid`` and
-    ``source`` go into the notes. Needs scipy.
+    Both MAT formats are read: MAT v5 (MATLAB's default) through scipy, and MAT v7.3 (HDF5, what
+    ``save -v7.3`` writes and MATLAB needs for variables over 2 GB) through h5py. A v7.3 file is told by the
+    ``MATLAB 7.3 MAT-file`` text of its header or by an HDF5 signature; both give the same channels, units and
+    notes.
+
+    Parameters
+    ----------
+    path : the .mat file.
+    slip : the TTC channel read as kappa ("SR" or "SL"); the other one is taken, with a note, if it is absent.
+
+    Returns
+    -------
+    Dataset
+        The TTC channels in ISO-W axes and SI units (the module docstring gives the signs). Units come from the
+        ``channel`` struct (fields ``name`` and ``units``: one struct of two lists, or a struct array) when
+        present; without it the metric TTC units (:data:`TTC_SI_UNITS`) are assumed and a note says so.
+        ``tireid``, ``testid`` and ``source`` go into the notes.
+
+    Raises
+    ------
+    DataError
+        Naming the file: not a readable MAT file (or a truncated or corrupt one), h5py missing for a v7.3 file,
+        no FZ or SA channel, or a unit that is not known.
     """
-    from scipy.io import loadmat
-
     name = os.fspath(path)
-    try:
-        raw = loadmat(name, squeeze_me=True, struct_as_record=False)
-    except (ValueError, NotImplementedError, TypeError) as e:
-        raise DataError(f"{name}: not a readable MAT v5 file: {e}") from None
-    columns = {k: np.atleast_1d(np.asarray(v, dtype=np.float64)) for k, v in raw.items()
+    variables, units = _read_mat73(name) if _is_mat73(name) else _read_mat5(name)
+    columns = {k: np.atleast_1d(np.asarray(v, dtype=np.float64)) for k, v in variables.items()
                if (k in TTC_CHANNELS or k == "SL") and _is_numeric(v)}
-    notes: Tuple[str, ...] = tuple(f"{name}: {key} {_text(raw[key])}" for key in ("tireid", "testid", "source")
-                                   if key in raw)
-    units = _mat_units(raw.get("channel"))
+    notes: Tuple[str, ...] = tuple(f"{name}: {key} {_text(variables[key])}" for key in ("tireid", "testid", "source")
+                                   if key in variables)
     if not units:
         units = dict(TTC_SI_UNITS)
         notes += (f"{name}: no channel unit table; metric TTC units assumed (kph, kPa, deg, cm, N, N-m)",)
     return _from_ttc(name, columns, units, slip, notes)
+
+
+def _is_mat73(name: str) -> bool:
+    """Whether ``name`` is a MAT v7.3 file: the v7.3 header text, or the HDF5 signature where HDF5 looks for it."""
+    with open(name, "rb") as f:
+        if f.read(len(MAT73_HEADER)) == MAT73_HEADER:
+            return True
+        size = os.fstat(f.fileno()).st_size
+        offset = 0
+        while offset + len(HDF5_SIGNATURE) <= size:
+            f.seek(offset)
+            if f.read(len(HDF5_SIGNATURE)) == HDF5_SIGNATURE:
+                return True
+            offset = max(512, 2 * offset)
+    return False
+
+
+def _read_mat5(name: str) -> Tuple[Dict[str, object], Dict[str, str]]:
+    """The variables of a MAT v5 file (as scipy reads them) but ``channel``, and the ``channel`` unit table."""
+    from scipy.io import loadmat
+    from scipy.io.matlab import MatReadError
+
+    try:
+        raw = loadmat(name, squeeze_me=True, struct_as_record=False)
+    except (MatReadError, ValueError, NotImplementedError, TypeError) as e:
+        raise DataError(f"{name}: not a readable MAT v5 file: {e}") from None
+    units = _mat_units(raw.pop("channel", None))
+    return raw, units
+
+
+def _read_mat73(name: str) -> Tuple[Dict[str, object], Dict[str, str]]:
+    """The variables of a MAT v7.3 (HDF5) file but ``channel``, as the v5 reader gives them (numbers as arrays,
+    char arrays as str, cell arrays as object arrays), and the ``channel`` unit table."""
+    try:
+        import h5py
+    except ImportError:
+        raise DataError(f"{name}: a MAT v7.3 (HDF5) file needs h5py: python -m pip install h5py "
+                        "(or the tyrekit[fit] extra)") from None
+    try:
+        with h5py.File(name, "r") as f:
+            variables = {key: _h5_value(node) for key, node in f.items()
+                         if not key.startswith("#") and key != "channel"}
+            channel = f.get("channel")
+            units = _h5_units(channel) if isinstance(channel, h5py.Group) else {}
+    except (OSError, KeyError, RuntimeError, TypeError, ValueError) as e:
+        raise DataError(f"{name}: not a readable MAT v7.3 (HDF5) file: {e}") from None
+    return {k: v for k, v in variables.items() if v is not None}, units
+
+
+def _h5_units(channel: h5py.Group) -> Dict[str, str]:
+    """``{name: unit}`` from a TTC ``channel`` struct of a MAT v7.3 file: one struct whose fields are cell arrays,
+    or a struct array (its fields are then references to each element's value)."""
+    if "name" not in channel or "units" not in channel:
+        return {}
+    return _unit_table([(_h5_value(channel["name"]), _h5_value(channel["units"]))])
+
+
+def _h5_value(node: h5py.HLObject) -> object:
+    """One MAT v7.3 variable or cell as the v5 reader gives it, in MATLAB's element order; None for a struct
+    or a class other than numbers, logicals, char and cell (string and other objects are opaque in the file).
+
+    MATLAB writes its column-major arrays with the dimensions reversed, so the C order of the HDF5 dataset is
+    MATLAB's element order. A cell array is a dataset of object references (a struct array's fields are too).
+    """
+    import h5py
+
+    if not isinstance(node, h5py.Dataset):
+        return None
+    matlab_class = node.attrs.get("MATLAB_class", b"")
+    matlab_class = matlab_class.decode() if isinstance(matlab_class, bytes) else str(matlab_class)
+    if matlab_class not in MAT73_CLASSES:
+        return None
+    if node.attrs.get("MATLAB_empty", 0):
+        return "" if matlab_class == "char" else np.zeros(0, dtype=object if matlab_class == "cell" else np.float64)
+    data = node[()]
+    if h5py.check_dtype(ref=node.dtype) is not None:
+        values = [_h5_value(node.file[ref]) for ref in np.ravel(data)]
+        cells = np.empty(len(values), dtype=object)
+        cells[:] = values
+        return cells
+    if matlab_class == "char":
+        return _h5_text(np.asarray(data))
+    return np.ravel(data)
+
+
+def _h5_text(codes: npt.NDArray[np.uint16]) -> str:
+    """A MATLAB char array from its UTF-16 codes; the rows of a char matrix are joined by spaces."""
+    rows = codes.T if codes.ndim == 2 and min(codes.shape) > 1 else np.ravel(codes)[None, :]
+    return " ".join(row.astype("<u2").tobytes().decode("utf-16-le", errors="replace") for row in rows)
 
 
 def _is_numeric(value: object) -> bool:
@@ -349,15 +466,21 @@ def _text(value: object) -> str:
 
 
 def _mat_units(channel: object) -> Dict[str, str]:
-    """``{name: unit}`` from a TTC ``channel`` struct: one struct with name/units lists, or a struct array."""
+    """``{name: unit}`` from a TTC ``channel`` struct as scipy reads it: one struct with name/units lists, or a
+    struct array."""
     if channel is None:
         return {}
     items = channel.ravel().tolist() if isinstance(channel, np.ndarray) else [channel]
+    return _unit_table([(getattr(item, "name", []), getattr(item, "units", [])) for item in items])
+
+
+def _unit_table(pairs: Iterable[Tuple[object, object]]) -> Dict[str, str]:
+    """``{name: unit}`` from pairs of (channel names, their units), each a str or a list of them."""
     units: Dict[str, str] = {}
-    for item in items:
-        names = np.atleast_1d(np.asarray(getattr(item, "name", [])))
-        unit_list = np.atleast_1d(np.asarray(getattr(item, "units", [])))
-        units.update({str(n).strip(): str(u).strip() for n, u in zip(names.tolist(), unit_list.tolist())})
+    for names, unit_list in pairs:
+        names_ = np.atleast_1d(np.asarray(names, dtype=object)).tolist()
+        units_ = np.atleast_1d(np.asarray(unit_list, dtype=object)).tolist()
+        units.update({str(n).strip(): str(u).strip() for n, u in zip(names_, units_)})
     return units
 
 
