@@ -30,7 +30,7 @@ def test_cli_fit_writes_tir_and_pdf(tmp_path: Path) -> None:
     result = run("fit", str(data_file), "-o", str(out), "--report", str(pdf), "--stages", "fy0,mz0",
                  "--fix", "PHY2")
     assert result.returncode == 0, result.stderr
-    assert "fy0: iteration" in result.stderr and "mz0: done" in result.stderr
+    assert "fy0: done" in result.stderr and "mz0: done" in result.stderr and "iteration 1," not in result.stderr
     assert "RMS/peak" in result.stdout and "PHY2" in result.stdout
     assert pdf.read_bytes().startswith(b"%PDF") and pdf.stat().st_size > 10_000
     fitted = tyrekit.read_tir(out)

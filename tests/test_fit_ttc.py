@@ -21,7 +21,8 @@ from conftest import TIR_DATA
 
 pytest.importorskip("scipy")
 from tyrekit import fit  # noqa: E402
-from tyrekit.fit.fitter import _outputs, domain_mask  # noqa: E402
+from tyrekit.fit.condition import domain_mask  # noqa: E402
+from tyrekit.fit.fitter import _outputs  # noqa: E402
 from tyrekit.fit.synthetic import synthetic_run  # noqa: E402
 from test_cli import run  # noqa: E402
 from ttc_files import LB, MPH, PSI, write_ttc_dat, write_ttc_mat  # noqa: E402

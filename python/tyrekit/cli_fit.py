@@ -7,9 +7,14 @@ Prints per-stage progress to stderr and the report table to stdout; user mistake
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
-from typing import List
+import warnings
+from typing import TYPE_CHECKING, Callable, List
+
+if TYPE_CHECKING:
+    from tyrekit.fit.fitter import Progress
 
 FIT_EPILOG = """\
 data files: Calspan TTC run files (.dat ASCII with name and unit lines, .mat MAT v5), TYDEX 1.3 (.tdx),
@@ -59,6 +64,13 @@ def add_fit_command(subparsers: argparse._SubParsersAction) -> None:
                      help="'reference': remove the force and moment drift measured by repeated sweeps of one "
                           "condition (default none)")
     fit.add_argument("--no-condition", action="store_true", help="fit the samples as read, without conditioning")
+    fit.add_argument("--size", metavar="SIZE", help="tyre size (16x7.5-10, 205/60R15) or unloaded radius in m for "
+                     "UNLOADED_RADIUS (default: the loaded radius at zero load, else the size in the file's tyre id)")
+    fit.add_argument("--slip", choices=("SL", "SR"), default="SL",
+                     help="TTC slip ratio read as kappa: SL (default; from the effective rolling radius, the Magic "
+                          "Formula's kappa) or SR (from the loaded radius)")
+    fit.add_argument("--no-refine", action="store_true",
+                     help="skip the joint refinement of all force and moment parameters after the stages")
     fit.set_defaults(run=run_fit)
 
 
@@ -66,39 +78,53 @@ def _split(text: str) -> List[str]:
     return [t.strip() for t in text.split(",") if t.strip()]
 
 
+def _writable(path: str, option: str) -> None:
+    """ValueError unless ``path`` can be written: its folder exists and is writable, and it is not a folder."""
+    folder = os.path.dirname(os.path.abspath(path))
+    if os.path.isdir(path):
+        raise ValueError(f"{option} {path}: is a folder, not a file")
+    if not os.path.isdir(folder):
+        raise ValueError(f"{option} {path}: folder {folder} does not exist")
+    if not os.access(folder, os.W_OK):
+        raise ValueError(f"{option} {path}: folder {folder} is not writable")
+
+
 def run_fit(args: argparse.Namespace) -> int:
     """``tyrekit fit``."""
     try:
         from tyrekit.fit import condition, read_many
-        from tyrekit.fit.fitter import FitError, Progress, check_options, fit
+        from tyrekit.fit.fitter import FitError, check_options, fit
         from tyrekit.fit.report import write_pdf
     except ImportError as e:
-        raise ValueError(f"tyrekit fit needs scipy and matplotlib: python -m pip install 'tyrekit[fit]' ({e})")
+        raise ValueError(f"tyrekit fit needs scipy: python -m pip install 'tyrekit[fit]' ({e})")
     from tyrekit.tyre import read_tir
 
     if args.max_samples < 100:
         raise FitError(f"--max-samples must be at least 100, got {args.max_samples}")
     check_options(_split(args.stages), _split(args.fix), None, args.loss)
+    _writable(args.output, "-o")
+    if args.report:
+        _writable(args.report, "--report")
+        try:
+            import matplotlib  # noqa: F401
+        except ImportError:
+            raise ValueError("--report needs matplotlib: python -m pip install 'tyrekit[fit]'") from None
     clock = time.perf_counter()
-    data = read_many(args.data)
-    if not args.no_condition:
-        data = condition(data, settle_time=args.settle, warmup_time=args.warmup, warmup_blocks=args.warmup_blocks,
-                         downsample=args.downsample, drift=args.drift)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        data = read_many(args.data, slip=args.slip)
+        if not args.no_condition:
+            data = condition(data, settle_time=args.settle, warmup_time=args.warmup,
+                             warmup_blocks=args.warmup_blocks, downsample=args.downsample, drift=args.drift)
+    for warning in caught:
+        print(f"tyrekit: warning: {warning.message}", file=sys.stderr)
+    for refused in data.refused:
+        print(f"tyrekit: {refused}", file=sys.stderr)
     print(f"tyrekit: {len(data)} samples from {len(args.data)} file(s)", file=sys.stderr)
     start = read_tir(args.start) if args.start else None
-
-    def progress(event: Progress) -> None:
-        if event.event == "start":
-            print(f"tyrekit: {event.stage}: {event.message}", file=sys.stderr, flush=True)
-        elif event.event == "iteration":
-            print(f"tyrekit: {event.stage}: iteration {event.iteration}, cost {event.cost:.6g}", file=sys.stderr,
-                  flush=True)
-        else:
-            print(f"tyrekit: {event.stage}: done after {event.iteration} iterations, cost {event.cost:.6g} "
-                  f"({event.message})", file=sys.stderr, flush=True)
-
     result = fit(data, start=start, stages=_split(args.stages), fixed=_split(args.fix), loss=args.loss,
-                 progress=progress, max_samples=args.max_samples)
+                 progress=_progress(sys.stderr.isatty()), max_samples=args.max_samples, refine=not args.no_refine,
+                 size=args.size)
     deviation = result.write_tir(args.output)
     print(result.report.to_text())
     print(f"wrote {args.output} (read back: largest difference {deviation:.3g} N or N m); "
@@ -107,3 +133,19 @@ def run_fit(args: argparse.Namespace) -> int:
         write_pdf(result, args.report)
         print(f"wrote {args.report}")
     return 0
+
+
+def _progress(terminal: bool) -> Callable[["Progress"], None]:
+    """A progress printer to stderr: on a terminal one line per stage rewritten at every iteration, elsewhere
+    (a log, a pipe) one line when a stage starts and one when it is done."""
+    def progress(event: "Progress") -> None:
+        if event.event == "start":
+            print(f"tyrekit: {event.stage}: {event.message}", file=sys.stderr, flush=True)
+        elif event.event == "iteration":
+            if terminal:
+                print(f"\rtyrekit: {event.stage}: iteration {event.iteration}, cost {event.cost:.6g}", end="",
+                      file=sys.stderr, flush=True)
+        else:
+            print(f"{chr(13) if terminal else ''}tyrekit: {event.stage}: done after {event.iteration} iterations, "
+                  f"cost {event.cost:.6g} ({event.message})", file=sys.stderr, flush=True)
+    return progress

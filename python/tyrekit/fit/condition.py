@@ -57,6 +57,10 @@ class Tolerances:
     """Pressure tolerance [Pa]."""
     vx: float = 1.5
     """Speed tolerance [m/s]."""
+    alpha: float = np.radians(0.5)
+    """Tolerance of the slip angle a slip-ratio sweep holds [rad] (grouping figures of combined slip)."""
+    kappa: float = 0.01
+    """Tolerance of the slip ratio a slip-angle sweep holds [-]."""
 
     def of(self, channel: str, values: Array) -> float:
         """The tolerance of ``channel`` in its SI unit, for the measured ``values``."""
@@ -258,7 +262,7 @@ def condition(
             nominal[channel][in_file] = labels
             source = sources[int(index)] if int(index) < len(sources) else dataset.source
             found.append(LevelSet(source, channel, tuple(float(v) for v in levels), method))
-            notes.append(f"{source}: {channel}: {len(levels)} levels {_levels_text(channel, levels)} ({method})")
+            notes.append(f"{source}: {channel}: {len(levels)} levels {levels_text(channel, levels)} ({method})")
     table = np.column_stack([nominal[c] for c in present])
     block = blocks(table, gaps)
     _drop(keep, ~moving, f"not rolling (V_x < {MIN_SPEED:g} m/s) or without a load", dropped)
@@ -310,6 +314,26 @@ def longitudinal_sweeps(data: Dataset) -> Array:
     group, parts = _block_parts(data, data.get("kappa", 0.0))
     sweeping = np.array([np.ptp(np.percentile(part, [5, 95])) > KAPPA_SWEEP for part in parts], dtype=bool)
     return sweeping[group] if group.size else np.zeros(0, dtype=bool)
+
+
+def sweep_kinds(data: Dataset) -> List[Tuple[str, Array]]:
+    """(kind, mask) of the samples of each kind of sweep present: "side-slip" and "slip-ratio" sweeps
+    (:func:`longitudinal_sweeps`)."""
+    sweeps = longitudinal_sweeps(data) if len(data) else np.zeros(0, dtype=bool)
+    return [(kind, mask) for kind, mask in (("side-slip", ~sweeps), ("slip-ratio", sweeps)) if mask.any()]
+
+
+def domain_mask(data: Dataset, domain: str, alpha_pure: float, kappa_pure: float) -> Array:
+    """Samples of a fitting stage's domain. Longitudinal sweeps are found by :func:`longitudinal_sweeps`:
+    "pure_long" their samples with |alpha| <= alpha_pure; "pure_lat" the other (side-slip) sweeps' samples
+    with |kappa| <= kappa_pure; "combined" every sample of the longitudinal sweeps (those at alpha ~ 0 pin
+    the kappa-induced side force S_Vykappa where the cornering data cannot); "all" every sample."""
+    alpha = np.abs(data.get("alpha", 0.0))
+    kappa = np.abs(data.get("kappa", 0.0))
+    sweeps = longitudinal_sweeps(data) if len(data) else np.zeros(0, dtype=bool)
+    masks = {"pure_long": sweeps & (alpha <= alpha_pure), "pure_lat": ~sweeps & (kappa <= kappa_pure),
+             "combined": sweeps, "all": np.ones(len(data), dtype=bool)}
+    return masks[domain]
 
 
 def _block_parts(data: Dataset, values: Array) -> Tuple[npt.NDArray[np.intp], List[Array]]:
@@ -435,7 +459,8 @@ def _drop(keep: npt.NDArray[np.bool_], mask: npt.NDArray[np.bool_], why: str, dr
     dropped.append(Dropped(why, removed))
 
 
-def _levels_text(channel: str, levels: Array) -> str:
+def levels_text(channel: str, levels: Array) -> str:
+    """``levels`` of a condition channel as text in the units engineers read them in (N, deg, kPa, km/h)."""
     scale, unit = {"fz": (1.0, "N"), "gamma": (180 / np.pi, "deg"), "p": (1e-3, "kPa"), "vx": (3.6, "km/h")}[channel]
     return "[" + ", ".join(f"{v * scale:.4g}" for v in levels) + f"] {unit}"
 

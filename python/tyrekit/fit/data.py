@@ -776,16 +776,19 @@ READERS = {".mat": read_ttc_mat, ".dat": read_ttc_dat, ".tdx": read_tydex, ".csv
 """Reader per file suffix (lower case), used by :func:`read_measurements`."""
 
 
-def read_measurements(path: PathLike) -> Dataset:
-    """Read a measurement file with the reader its suffix names: .mat and .dat (Calspan TTC), .tdx (TYDEX),
-    .csv (columns named like Dataset channels, ISO-W SI)."""
+def read_measurements(path: PathLike, *, slip: str = "SL") -> Dataset:
+    """Read a measurement file with the reader its suffix names: .mat and .dat (Calspan TTC; ``slip`` the slip
+    ratio read as kappa, see :func:`read_ttc_dat`), .tdx (TYDEX), .csv (columns named like Dataset channels,
+    ISO-W SI)."""
     suffix = os.path.splitext(os.fspath(path))[1].lower()
     reader = READERS.get(suffix)
     if reader is None:
         raise DataError(f"{os.fspath(path)}: unknown measurement file type {suffix!r}; known: {', '.join(READERS)}")
+    if reader in (read_ttc_mat, read_ttc_dat):
+        return reader(path, slip=slip)
     return reader(path)
 
 
-def read_many(paths: Iterable[PathLike]) -> Dataset:
+def read_many(paths: Iterable[PathLike], *, slip: str = "SL") -> Dataset:
     """Read every file with :func:`read_measurements` and join them with :meth:`Dataset.concat`."""
-    return Dataset.concat([read_measurements(p) for p in paths])
+    return Dataset.concat([read_measurements(p, slip=slip) for p in paths])

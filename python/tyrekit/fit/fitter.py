@@ -14,16 +14,16 @@ import math
 import os
 import time
 from dataclasses import dataclass, field, replace
-from typing import Callable, ContextManager, List, Mapping, Optional, Sequence, Tuple
+from typing import Callable, ContextManager, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
 from tyrekit import _core
-from tyrekit.fit.condition import condition_groups, free_rolling, longitudinal_sweeps
+from tyrekit.fit.condition import condition_groups, domain_mask, free_rolling, sweep_kinds
 from tyrekit.fit.data import Array, Dataset
-from tyrekit.fit.report import FitReport, stage_metrics
-from tyrekit.fit.stages import (ALTERNATIVES, BOUNDS, CONSTRAINTS, NEEDS, REFITS, STAGE_NAMES, STAGES, Constraint,
-                                Levels, Stage, stage)
+from tyrekit.fit.report import FitReport, stage_metrics, summarise
+from tyrekit.fit.stages import (ALTERNATIVES, BOUNDS, CONSTRAINTS, NEEDS, PASSES, REFITS, STAGE_NAMES, STAGES,
+                                Constraint, Levels, Stage, stage)
 from tyrekit.fit.start import generic_start, seeds_for, set_ranges
 from tyrekit.tyre import PARAMETERS, PathLike, Tyre, parse_tir, read_tir
 
@@ -150,19 +150,6 @@ def _outputs(tyre: Tyre, data: Dataset, channels: Sequence[str]) -> List[Array]:
     return [table[:, OUTPUT_INDEX[c]] for c in channels]
 
 
-def domain_mask(data: Dataset, domain: str, alpha_pure: float, kappa_pure: float) -> Array:
-    """Samples of a stage domain. Longitudinal sweeps are found by :func:`longitudinal_sweeps`:
-    "pure_long" their samples with |alpha| <= alpha_pure; "pure_lat" the other (side-slip) sweeps' samples
-    with |kappa| <= kappa_pure; "combined" every sample of the longitudinal sweeps (those at alpha ~ 0 pin
-    the kappa-induced side force S_Vykappa where the cornering data cannot); "all" every sample."""
-    alpha = np.abs(data.get("alpha", 0.0))
-    kappa = np.abs(data.get("kappa", 0.0))
-    sweeps = longitudinal_sweeps(data) if len(data) else np.zeros(0, dtype=bool)
-    masks = {"pure_long": sweeps & (alpha <= alpha_pure), "pure_lat": ~sweeps & (kappa <= kappa_pure),
-             "combined": sweeps, "all": np.ones(len(data), dtype=bool)}
-    return masks[domain]
-
-
 def levels_of(data: Dataset, fnomin: float) -> Levels:
     """The load, camber, pressure and speed steps present in ``data``."""
     def steps(channel: str) -> Array:
@@ -268,7 +255,10 @@ def fit(
     metrics = tuple(m for st in STAGES if st.name in wanted
                     for m in stage_metrics(st, dataset, domain_mask(dataset, st.domain, alpha_pure, kappa_pure),
                                            lambda d, c: _outputs(tyre, d, (c,))[0]))
-    report = FitReport(metrics=metrics, stages=tuple(outcomes), notes=tuple(notes) + dataset.notes)
+    summary, worst = summarise(dataset, lambda d, c: _outputs(tyre, d, (c,))[0])
+    report = FitReport(metrics=metrics, stages=tuple(outcomes), notes=tuple(notes) + dataset.notes, summary=summary,
+                       worst=worst, levels=dataset.levels, dropped=dataset.dropped, refused=dataset.refused,
+                       samples_read=dataset.samples_read)
     return FitResult(tyre=tyre, report=report, stages=tuple(outcomes), data=dataset, alpha_pure=alpha_pure,
                      kappa_pure=kappa_pure, notes=tuple(notes))
 
@@ -297,13 +287,6 @@ def _refitted(first: StageOutcome, again: StageOutcome, after: str) -> StageOutc
     return replace(first, iterations=first.iterations + again.iterations, nfev=first.nfev + again.nfev,
                    cost_end=again.cost_end, seconds=first.seconds + again.seconds,
                    message=f"{again.message} (refitted after {after})")
-
-
-def sweep_kinds(data: Dataset) -> List[Tuple[str, Array]]:
-    """(kind, mask) of the samples of each kind of sweep present: "side-slip" and "slip-ratio" sweeps
-    (:func:`tyrekit.fit.condition.longitudinal_sweeps`)."""
-    sweeps = longitudinal_sweeps(data) if len(data) else np.zeros(0, dtype=bool)
-    return [(kind, mask) for kind, mask in (("side-slip", ~sweeps), ("slip-ratio", sweeps)) if mask.any()]
 
 
 def _refine(least_squares: Callable[..., object], tyre: Tyre, dataset: Dataset, outcomes: Sequence[StageOutcome],
@@ -429,7 +412,8 @@ def _run_stage(least_squares: Callable[..., object], st: Stage, tyre: Tyre, data
             for key, value in snapshot.items():
                 params[key] = value
             for key, value in alternative.start(params).items():
-                params[key] = value
+                if key in free:
+                    params[key] = value
             group = [k for k in free if k not in others or k in alternative.keys]
             tried.append(_fit_passes(least_squares, st, tyre, subset, group, levels, bounds, loss, f_scale,
                                      max_iterations, progress, counts) + ({k: params[k] for k in st.parameters},))
@@ -453,24 +437,36 @@ def _fit_passes(least_squares: Callable[..., object], st: Stage, tyre: Tyre, dat
                 levels: Levels, bounds: Mapping[str, Tuple[float, float]], loss: str, f_scale: float,
                 max_iterations: int, progress: Optional[ProgressCallback], counts: List[int]
                 ) -> Tuple[float, float, str]:
-    """Fit ``free`` in place on ``tyre``: first the parameters that need no load, camber or pressure steps, then
-    all of them. ``counts`` (iterations, evaluations) is advanced. Returns (start cost, end cost, status)."""
+    """Fit ``free`` in place on ``tyre`` in the stage's passes (:data:`tyrekit.fit.stages.PASSES`; by default the
+    parameters that need no load, camber or pressure steps, then all), keeping a pass only if it lowers the cost.
+    ``counts`` (iterations, evaluations) is advanced. Returns (start cost, end cost, status)."""
     basic = [k for k in free if k not in NEEDS]
-    passes = ([basic] if 0 < len(basic) < len(free) else []) + [free]
-    initial_cost = math.nan
+    default = (((tuple(basic), {}),) if 0 < len(basic) < len(free) else ()) + (((), {}),)
     targets = [(st.channel, np.full(len(data), 1.0 / _peak(data[st.channel])))]
-    for group in passes:
-        problem = _Problem(st.name, tyre, data, targets, group, levels, bounds, CONSTRAINTS.get(st.name, ()), progress,
-                           counts[0], counts[1])
+    params = tyre.params
+    best: Tuple[float, Dict[str, float], str] = (math.inf, {}, "")
+    initial_cost = math.nan
+    for keys, values in PASSES.get(st.name, default):
+        group = [k for k in free if k in keys] if keys else list(free)
+        for key, value in values.items():
+            if key in free:
+                params[key] = value
+        problem = _Problem(st.name, tyre, data, targets, group, levels, bounds, CONSTRAINTS.get(st.name, ()),
+                           progress, counts[0], counts[1])
         x0 = problem.start()
         initial_cost = problem.initial_cost if math.isnan(initial_cost) else initial_cost
         with _single_threaded_blas():
             result = least_squares(problem.residuals, x0, jac=problem.jacobian, bounds=problem.bounds(),
                                    method="trf", loss=loss, f_scale=f_scale, x_scale="jac",
                                    max_nfev=max_iterations, ftol=FTOL, xtol=1e-9, gtol=1e-9)
-        problem.set(result.x)
         counts[0], counts[1] = problem.iterations, problem.nfev
-    return initial_cost, problem.cost(result.x), str(result.message)
+        cost = problem.cost(result.x)
+        if cost < best[0]:
+            best = (cost, {k: params[k] for k in free}, str(result.message))
+        else:
+            for key, value in best[1].items():
+                params[key] = value
+    return initial_cost, best[0], best[2]
 
 
 def _single_threaded_blas() -> ContextManager[object]:

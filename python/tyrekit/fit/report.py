@@ -15,8 +15,9 @@ from typing import TYPE_CHECKING, Callable, Iterator, List, Sequence, Tuple
 
 import numpy as np
 
-from tyrekit.fit.condition import condition_groups
-from tyrekit.fit.data import Array, Dataset, PathLike
+from tyrekit.fit.condition import levels_text, condition_groups, domain_mask, sweep_kinds
+from tyrekit.fit.data import Array, Dataset, Dropped, LevelSet, PathLike, Refused
+from tyrekit.fit.stages import STAGE_NAMES, stage
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -29,6 +30,8 @@ MAX_PANELS = 12
 """Most condition panels per figure page."""
 LINE_POINTS = 121
 """Points of each model line."""
+TEXT_LINES = 56
+"""Lines of the text report per PDF page."""
 
 
 @dataclass(frozen=True)
@@ -80,12 +83,35 @@ def stage_metrics(st: Stage, data: Dataset, mask: Array,
 
 
 @dataclass(frozen=True)
+class WorstBlock:
+    """A condition block where the model is furthest from the measurement in one channel."""
+
+    kind: str
+    """Kind of sweep ("side-slip", "slip-ratio")."""
+    channel: str
+    condition: str
+    """The block's nominal condition and the slip it holds, as text."""
+    samples: int
+    rms: float
+    """RMS error over the block [N or N m]."""
+
+
+@dataclass(frozen=True)
 class FitReport:
-    """The quality report: measures per stage and channel, what each stage did, and notes."""
+    """The quality report: measures on all samples per kind of sweep, per stage and channel, the worst blocks,
+    what each stage did, the levels found, what was dropped and refused, and notes."""
 
     metrics: Tuple[StageMetrics, ...]
     stages: Tuple[StageOutcome, ...]
     notes: Tuple[str, ...] = field(default_factory=tuple)
+    summary: Tuple[StageMetrics, ...] = ()
+    """Measures of each measured channel on every fitted sample, per kind of sweep (in the ``stage`` field)."""
+    worst: Tuple[WorstBlock, ...] = ()
+    """Per kind of sweep and channel of :attr:`summary`, the blocks of the largest RMS error."""
+    levels: Tuple[LevelSet, ...] = ()
+    dropped: Tuple[Dropped, ...] = ()
+    refused: Tuple[Refused, ...] = ()
+    samples_read: int = 0
 
     def metric(self, stage: str) -> StageMetrics:
         """The measures of stage ``stage``; KeyError if it has none."""
@@ -94,13 +120,31 @@ class FitReport:
                 return m
         raise KeyError(f"no measures for stage {stage!r}")
 
+    def summary_rows(self) -> List[Tuple[str, ...]]:
+        """The summary table as rows of text: a header, then one row per kind of sweep and channel."""
+        rows = [("sweeps", "channel", "samples", "RMS", "unit", "RMS/peak", "R^2")]
+        for m in self.summary:
+            rows.append((m.stage, m.channel, f"{m.samples}", f"{m.rms:.4g}", m.unit, f"{m.rms_percent_of_peak:.2f} %",
+                         f"{m.r2:.4f}"))
+        return rows
+
     def lines(self) -> Iterator[str]:
-        """The report as text lines: the table, then each stage's fitted and kept parameters, then notes."""
+        """The report as text lines: the summary on all samples, the table per stage, the worst blocks, each
+        stage's fitted and kept parameters, the levels found, what was dropped and refused, then notes."""
+        if self.summary:
+            yield "fit on every fitted sample, per kind of sweep:"
+            for row in self.summary_rows():
+                yield f"  {row[0]:10} {row[1]:7} {row[2]:>8} {row[3]:>10} {row[4]:4} {row[5]:>9} {row[6]:>8}"
+            yield ""
         yield f"{'stage':6} {'channel':7} {'samples':>8} {'RMS':>10} {'unit':4} {'RMS/peak':>9} {'R^2':>8} " \
               f"{'total err':>9}"
         for m in self.metrics:
             yield f"{m.stage:6} {m.channel:7} {m.samples:8d} {m.rms:10.4g} {m.unit:4} " \
                   f"{m.rms_percent_of_peak:8.2f}% {m.r2:8.4f} {m.total_error:9.4f}"
+        if self.worst:
+            yield "worst blocks:"
+            for w in self.worst:
+                yield f"  {w.kind} {w.channel}: {w.condition}: RMS {w.rms:.4g} {UNITS[w.channel]} ({w.samples} samples)"
         for s in self.stages:
             if s.skipped:
                 yield f"{s.stage}: skipped: {s.skipped}"
@@ -113,12 +157,61 @@ class FitReport:
                 reasons.setdefault(why, []).append(key)
             for why, keys in reasons.items():
                 yield f"  kept at start values ({why}): {', '.join(keys)}"
+        for level in self.levels:
+            yield f"levels: {level.source}: {level.channel}: {levels_text(level.channel, np.array(level.levels))} " \
+                  f"({level.method})"
+        if self.samples_read:
+            kept = self.samples_read - sum(d.samples for d in self.dropped)
+            yield f"samples: {kept} of {self.samples_read} kept"
+        for d in self.dropped:
+            if d.samples:
+                yield f"dropped: {d.samples} samples {d.reason}"
+        for r in self.refused:
+            yield f"refused: {r}"
         for note in self.notes:
             yield f"note: {note}"
 
     def to_text(self) -> str:
         """:meth:`lines` joined by newlines."""
         return "\n".join(self.lines())
+
+
+def summarise(data: Dataset, model_of: Callable[[Dataset, str], Array], worst: int = 3
+              ) -> Tuple[Tuple[StageMetrics, ...], Tuple[WorstBlock, ...]]:
+    """(measures, worst blocks) of every measured channel on all samples of ``data`` per kind of sweep
+    (:func:`tyrekit.fit.condition.sweep_kinds`); the ``worst`` blocks of largest RMS error per kind and channel
+    (needs the ``block`` channel of conditioning)."""
+    metrics: List[StageMetrics] = []
+    blocks: List[WorstBlock] = []
+    channels = [c for c in ("fx", "fy", "mz", "mx", "my") if c in data]
+    for kind, mask in sweep_kinds(data):
+        part = data.select(mask)
+        for channel in channels:
+            model = model_of(part, channel)
+            measured = part[channel]
+            rms, pct, r2, total = error_measures(model, measured)
+            metrics.append(StageMetrics(kind, channel, int(np.isfinite(measured).sum()), rms, pct, r2, total))
+            if "block" not in part:
+                continue
+            ok = np.isfinite(model) & np.isfinite(measured)
+            ids, group = np.unique(part["block"][ok], return_inverse=True)
+            counts = np.bincount(group)
+            mean_square = np.bincount(group, weights=(model[ok] - measured[ok]) ** 2) / np.maximum(counts, 1)
+            for g in np.argsort(-mean_square)[:worst]:
+                first = np.flatnonzero(part["block"] == ids[g])[0]
+                blocks.append(WorstBlock(kind, channel, _condition_text(part, first), int(counts[g]),
+                                         float(np.sqrt(mean_square[g]))))
+    return tuple(metrics), tuple(blocks)
+
+
+def _condition_text(data: Dataset, index: int) -> str:
+    """The nominal condition of sample ``index`` (its ``<name>_nom`` channels), as text."""
+    parts = [f"block {int(data['block'][index])}"]
+    for channel in ("fz", "gamma", "p", "vx"):
+        if f"{channel}_nom" in data and math.isfinite(data[f"{channel}_nom"][index]):
+            value = data[f"{channel}_nom"][index]
+            parts.append(f"{value:.0f} N" if channel == "fz" else _label(channel, value))
+    return ", ".join(parts)
 
 
 def figures(result: FitResult) -> List[Figure]:
@@ -133,12 +226,9 @@ def figures(result: FitResult) -> List[Figure]:
     matplotlib.use("Agg")
     from matplotlib.figure import Figure
 
-    from tyrekit.fit.fitter import domain_mask
-    from tyrekit.fit.stages import stage
-
     pages: List[Figure] = []
     for outcome in result.stages:
-        if outcome.skipped:
+        if outcome.skipped or outcome.stage not in STAGE_NAMES:
             continue
         st = stage(outcome.stage)
         data = result.data.select(domain_mask(result.data, st.domain, result.alpha_pure, result.kappa_pure)
@@ -202,18 +292,38 @@ def _label(channel: str, value: float) -> str:
 
 
 def write_pdf(result: FitResult, path: PathLike) -> None:
-    """A multi-page PDF: the report table on page one, then the figures of :func:`figures`."""
+    """A multi-page PDF: a summary page (the fit on every sample per kind of sweep, the samples kept, the channels
+    refused), the whole text report, then the figures of :func:`figures`."""
     import matplotlib
 
     matplotlib.use("Agg")
     from matplotlib.backends.backend_pdf import PdfPages
     from matplotlib.figure import Figure
 
-    text = result.report.to_text().splitlines()
+    report = result.report
     with PdfPages(os.fspath(path)) as pdf:
-        for start in range(0, max(len(text), 1), 60):
+        page = Figure(figsize=(11.7, 8.3))
+        page.text(0.05, 0.95, f"tyrekit fit: {result.data.source or 'data'}"[:140], fontsize=13, va="top")
+        facts = [f"{report.samples_read or len(result.data)} samples read, {len(result.data)} fitted"]
+        facts += [f"refused: {r.channel} of {os.path.basename(r.source)}: {r.reason}" for r in report.refused]
+        facts += [f"dropped: {d.samples} samples {d.reason}" for d in report.dropped if d.samples]
+        page.text(0.05, 0.90, "\n".join(f[:150] for f in facts[:12]), fontsize=8.5, va="top")
+        rows = report.summary_rows()
+        if len(rows) > 1:
+            ax = page.add_axes((0.05, 0.12, 0.9, 0.5))
+            ax.axis("off")
+            ax.set_title("model against measurement on every fitted sample", fontsize=11, loc="left")
+            table = ax.table(cellText=[list(r) for r in rows[1:]], colLabels=list(rows[0]), loc="upper left",
+                             cellLoc="right", colLoc="right")
+            table.auto_set_font_size(False)
+            table.set_fontsize(10)
+            table.scale(1.0, 1.6)
+        pdf.savefig(page)
+        text = [line.replace("\t", " ") for line in report.to_text().splitlines()]
+        for start in range(0, max(len(text), 1), TEXT_LINES):
             page = Figure(figsize=(11.7, 8.3))
-            page.text(0.02, 0.98, "\n".join(text[start:start + 60]), family="monospace", fontsize=6.5, va="top")
+            page.text(0.03, 0.97, "\n".join(line[:170] for line in text[start:start + TEXT_LINES]),
+                      family="monospace", fontsize=7.5, va="top")
             pdf.savefig(page)
         for fig in figures(result):
             pdf.savefig(fig)

@@ -59,13 +59,10 @@ STAGES: Tuple[Stage, ...] = (
           + _keys("RVY", "1 2 3 4 5 6")),
     Stage("mz", "Mz, combined slip", "mz", "combined", "kappa", _keys("SSZ", "1 2 3 4")),
     Stage("mx", "Mx, overturning couple", "mx", "all", "alpha",
-          _keys("QSX", "1 2 3 4 7 8 10 12 13 14") + ("PPMX1",)),
+          _keys("QSX", "1 2 3 4 5 6 7 8 9 10 11 12 13 14") + ("PPMX1",)),
     Stage("my", "My, rolling resistance", "my", "all", "kappa", _keys("QSY", "1 2 3 4 5 6 7 8")),
 )
-"""Every stage, in fitting order. Mx fits the amplitudes of the Besselink load/force interaction terms of (4.E69)
-(QSX4, QSX7, QSX8, QSX10) but not their shape factors (QSX5, QSX6, QSX9, QSX11 keep their start values): with
-the shapes free the fit ended in poorer minima (M_x RMS 5.1 % of the peak against 1.5 % on one MF 6.1 cornering
-run), and without the amplitudes M_x was 9-11 % off."""
+"""Every stage, in fitting order. Mx fits every term of (4.E69), in the passes of :data:`PASSES`."""
 
 
 def _residual_slope_ratio(p: Mapping[str, float]) -> float:
@@ -105,6 +102,23 @@ terms differ only through the load and camber dependence of B_y C_y, which side-
 both free, they ran to their bounds (M_z off by 7 % of its peak). Published files use either (q_Bz9 alone in
 most, PacejkaBook App. 3 34.5; MagicFormula61 both), and fixing one to 0 left the other structure 0.65 % of the
 M_z peak from noise-free data of a tyre that uses it."""
+
+MX_LINEAR_START = {"QSX4": 0.0, "QSX7": 0.0, "QSX8": 0.0}
+"""The Besselink term of (4.E69) off (its amplitude and both arguments 0, where its gradient vanishes too): M_x is
+then linear in QSX1, QSX2, QSX3, QSX10, QSX12, QSX13, QSX14, and a fit finds their best values from any start."""
+MX_BESSELINK_START = {"QSX4": 0.1, "QSX5": 1.0, "QSX6": 0.3, "QSX7": 1.0, "QSX8": 1.0, "QSX9": 0.4}
+"""The Besselink term on, with a load factor cos(QSX5 arctan((QSX6 F_z/F_z0)^2)) near 1 at the usual loads, so
+that each of its parameters has a gradient. The defaults QSX5 = 1, QSX6 = 10 make that factor about
+cos(pi/2) = 0.01 at the nominal load and leave the term nearly inert."""
+
+PASSES: Dict[str, Tuple[Tuple[Tuple[str, ...], Mapping[str, float]], ...]] = {
+    "mx": ((_keys("QSX", "1 2 3 10 12 13 14") + ("PPMX1",), MX_LINEAR_START), ((), MX_BESSELINK_START)),
+}
+"""Per stage: its passes, each (the keys it fits, () for every free key; the values set before it, of the free
+keys), kept only where a pass lowers the cost. Other stages fit the keys that need no load, camber or pressure
+steps (:data:`NEEDS`), then all. M_x: the linear terms alone, then every term with the Besselink interaction on
+(its shape factors QSX5, QSX6, QSX9, QSX11 too). With those shapes at their defaults and only the amplitudes
+fitted, M_x was 9-11 % of its peak off on a synthetic MF 6.1 run and had R^2 < 0 on a real Calspan pair."""
 
 STAGE_NAMES: Tuple[str, ...] = tuple(s.name for s in STAGES)
 
@@ -160,10 +174,10 @@ def _need(requirement: Tuple[str, ...], names: str) -> None:
 
 
 _need(("load2",), "PDX2 PEX2 PKX2 PHX2 PVX2 PDY2 PEY2 PKY2 PHY2 PVY2 PKY7 PVY4 QBZ2 QDZ2 QDZ7 QDZ9 QDZ11 "
-                  "QEZ2 QHZ2 QHZ4 REX2 REY2 RHY2 RVY2 SSZ4 QSX13 QSY6 QSY7")
-_need(("load3",), "PEX3 PKX3 PKY4 QBZ3 QEZ3")
+                  "QEZ2 QHZ2 QHZ4 REX2 REY2 RHY2 RVY2 SSZ4 QSX11 QSX13 QSY6 QSY7")
+_need(("load3",), "PEX3 PKX3 PKY4 QBZ3 QEZ3 QSX5 QSX6")
 _need(("camber2",), "PEY4 PKY6 PKY7 PVY3 PVY4 PPY5 QBZ4 QDZ3 QDZ8 QDZ9 QEZ5 QHZ3 QHZ4 PPZ2 RVY3 SSZ3 SSZ4 "
-                    "QSX2 QSX7 QSX10 QSX14 PPMX1")
+                    "QSX2 QSX7 QSX10 QSX11 QSX14 PPMX1")
 _need(("camber3",), "PDX3 PEY5 PKY3 PKY5 PDY3 QBZ5 QDZ4 QDZ10 QDZ11 RBX3 RBY4 QSX12 QSY5 QSY6")
 _need(("camber_signs2",), "QBZ5")  # B_t (4.E40): QBZ5 |gamma| is QBZ4 gamma while all cambers have one sign
 _need(("pressure2",), "PPX1 PPX3 PPY1 PPY2 PPY3 PPY5 PPZ1 PPZ2 PPMX1 QSY8")
