@@ -1,7 +1,8 @@
 """Synthetic runs written as Calspan TTC run files: the full channel layout, SAE axes, metric or US units.
 
 The inverse of the reader's conversions (``python/tyrekit/fit/data.py``), written out independently from the
-TTC conventions: FY, FZ, MZ and SA change sign from ISO-W, FX, MX, IA and SR keep theirs.
+TTC conventions: FY, FZ, MZ and SA change sign from ISO-W, FX, MX, IA and SR keep theirs. The files are written
+by the package's writers (:func:`tyrekit.fit.write_ttc_dat`, :func:`tyrekit.fit.write_ttc_mat`).
 """
 
 from __future__ import annotations
@@ -46,22 +47,17 @@ def ttc_columns(data: fit.Dataset, units: str) -> Tuple[Dict[str, np.ndarray], L
     return columns, UNITS[units].split()
 
 
-def write_ttc_dat(data: fit.Dataset, path: Path, units: str = "si", title: str = "synthetic run") -> None:
-    """A TTC ASCII run file: a title line, channel names, units, tab-separated rows."""
+def ttc_run(data: fit.Dataset, units: str, testid: str) -> fit.TtcRun:
+    """``data`` as a TTC run in ``units`` ("si" or "uscs"), for the package's writers."""
     columns, unit_names = ttc_columns(data, units)
-    with open(path, "w") as f:
-        f.write(f"Run Input: {path.name}\t{title}\n" + "\t".join(columns) + "\n" + "\t".join(unit_names) + "\n")
-        np.savetxt(f, np.column_stack(list(columns.values())), fmt="%.7g", delimiter="\t")
+    return fit.TtcRun(columns, dict(zip(columns, unit_names)), "synthetic", testid)
+
+
+def write_ttc_dat(data: fit.Dataset, path: Path, units: str = "si", title: str = "synthetic run") -> None:
+    """A TTC ASCII run file of ``data`` (:func:`tyrekit.fit.write_ttc_dat`), ``title`` as its testid."""
+    fit.write_ttc_dat(ttc_run(data, units, title), path)
 
 
 def write_ttc_mat(data: fit.Dataset, path: Path, units: str = "si") -> None:
-    """A TTC MATLAB run file: one column vector per channel, the ``channel`` struct of names and units,
-    ``tireid`` and ``testid``."""
-    from scipy.io import savemat
-
-    columns, unit_names = ttc_columns(data, units)
-    table = {k: v[:, None] for k, v in columns.items()}
-    channel = np.zeros((1,), dtype=[("name", object), ("units", object)])
-    channel[0]["name"] = np.array(list(columns), dtype=object)
-    channel[0]["units"] = np.array(unit_names, dtype=object)
-    savemat(path, {**table, "channel": channel, "tireid": "synthetic", "testid": "Drive/Brake/Combined"})
+    """A TTC MATLAB run file of ``data`` (:func:`tyrekit.fit.write_ttc_mat`)."""
+    fit.write_ttc_mat(ttc_run(data, units, "Drive/Brake/Combined"), path)

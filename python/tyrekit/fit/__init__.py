@@ -26,6 +26,7 @@ from tyrekit.fit.data import (
     read_tydex,
 )
 from tyrekit.fit.report import FitReport, StageMetrics, figures, write_pdf
+from tyrekit.fit.rig import TtcRun, rig_cornering, rig_drive_brake, write_ttc_dat, write_ttc_mat
 from tyrekit.fit.stages import BOUNDS, CONSTRAINTS, STAGE_NAMES, STAGES, Stage
 from tyrekit.fit.synthetic import synthetic_run
 
@@ -45,6 +46,7 @@ __all__ = [
     "StageMetrics",
     "StageOutcome",
     "Tolerances",
+    "TtcRun",
     "bin_average",
     "compensate_drift",
     "condition",
@@ -60,6 +62,10 @@ __all__ = [
     "read_ttc_dat",
     "read_ttc_mat",
     "read_tydex",
+    "rig_cornering",
+    "rig_drive_brake",
     "synthetic_run",
     "write_pdf",
+    "write_ttc_dat",
+    "write_ttc_mat",
 ]
