@@ -174,7 +174,7 @@ def fit(
     alpha_pure: float = math.radians(1.0),
     kappa_pure: float = 0.02,
     refine: bool = True,
-    refine_samples: int = 40000,
+    refine_samples: int = 20000,
     size: Optional[str] = None,
 ) -> FitResult:
     """Fit Magic Formula parameters to measured data, stage by stage.
