@@ -1,18 +1,25 @@
-"""Wall time of a full staged fit of about 100k synthetic samples (not a test).
+"""Wall time of a full staged fit of about 100k synthetic samples, or of a rig-like Calspan pair (not a test).
 
 Run: python bench/bench_fit.py [--tir FILE] [--rate HZ] [--max-samples N]
+     python bench/bench_fit.py --rig [--tir FILE]
 
-Generates a cornering run (slip-angle sweeps at 3 loads x 3 cambers x 3 pressures) and a drive/brake run
-(slip-ratio sweeps at 3 loads x 2 cambers x 3 pressures x 3 slip angles) from the tyre, with noise of 1 % of
+Default: generates a cornering run (slip-angle sweeps at 3 loads x 3 cambers x 3 pressures) and a drive/brake
+run (slip-ratio sweeps at 3 loads x 2 cambers x 3 pressures x 3 slip angles) from the tyre, with noise of 1 % of
 each peak and a slow drift; conditions the joined data and fits every stage from generic start values.
+``--rig``: writes the full-size rig-like cornering and drive/brake pair of :mod:`tyrekit.fit.rig` (about 135k
+samples, TTC .mat files) from the tyre (default: a 16x7.5-10 Formula Student tyre) and times what
+``tyrekit fit`` does with them: reading, conditioning and the whole fit (the issue's budget: 120 s).
 Prints the sample counts, the wall time and cost of each stage, the total, and the report table.
 """
 
 from __future__ import annotations
 
 import argparse
+import tempfile
 import time
+import warnings
 from pathlib import Path
+from typing import Optional
 
 import numpy as np
 
@@ -24,13 +31,52 @@ from tyrekit.fit.synthetic import synthetic_run
 DEFAULT_TIR = Path(__file__).resolve().parent.parent / "examples" / "MagicFormula61_Parameters.tir"
 
 
+FS_TYRE = Path(__file__).resolve().parent.parent / "crates" / "tyrekit-core" / "tests" / "data" / "tir" \
+    / "FSAE_Defaults.tir"
+FS_CHANGES = {"UNLOADED_RADIUS": 0.2032, "RIM_WIDTH": 0.1778, "FNOMIN": 1100.0, "VERTICAL_STIFFNESS": 150e3,
+              "PKX2": -10.0, "PKY1": -60.0, "QSX3": 0.02, "DREFF": -0.15, "BREFF": 100.0, "FREFF": 1.0}
+"""The Formula Student tyre of tests/test_fit_rig.py: FSAE defaults resized to a 16x7.5-10."""
+
+
+def rig(tir: Optional[str]) -> None:
+    """Time reading, conditioning and fitting the full-size rig-like pair, as ``tyrekit fit`` does."""
+    truth = tyrekit.read_tir(tir or FS_TYRE)
+    if tir is None:
+        for key, value in FS_CHANGES.items():
+            truth.params[key] = value
+    with tempfile.TemporaryDirectory() as folder:
+        files = [Path(folder) / "cornering.mat", Path(folder) / "drive_brake.mat"]
+        fit.write_ttc_mat(fit.rig_cornering(truth, seed=1), files[0])
+        fit.write_ttc_mat(fit.rig_drive_brake(truth, seed=2), files[1])
+        clock = time.perf_counter()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", fit.DataWarning)
+            result = fit.fit_files(files)
+        total = time.perf_counter() - clock
+    report(result, total, "read, condition and fit")
+
+
+def report(result: fit.FitResult, total: float, what: str) -> None:
+    """Print the stage table, the total and the report's summary."""
+    print(f"{'stage':7} {'samples':>8} {'used':>6} {'params':>6} {'iter':>5} {'evals':>6} {'seconds':>8}")
+    for s in result.stages:
+        print(f"{s.stage:7} {s.samples:8d} {s.used:6d} {len(s.fitted):6d} {s.iterations:5d} {s.nfev:6d} "
+              f"{s.seconds:8.2f}")
+    print(f"total wall time {total:.2f} s ({what}, report included)")
+    print(result.report.to_text().split("\nfx0:")[0])
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--tir", default=str(DEFAULT_TIR), help="tyre the data are generated from")
+    parser.add_argument("--tir", default=None, help="tyre the data are generated from")
     parser.add_argument("--rate", type=float, default=125.0, help="samples per second of the runs (default 125)")
     parser.add_argument("--max-samples", type=int, default=15000, help="samples per stage fit (default 15000)")
+    parser.add_argument("--rig", action="store_true", help="the rig-like Calspan pair instead")
     args = parser.parse_args()
-    truth = tyrekit.read_tir(args.tir)
+    if args.rig:
+        rig(args.tir)
+        return
+    truth = tyrekit.read_tir(args.tir or DEFAULT_TIR)
     fz0, p0 = truth.params["FNOMIN"], truth.params["NOMPRES"]
     loads, pressures = (0.5 * fz0, fz0, 1.5 * fz0), (0.85 * p0, p0, 1.15 * p0)
     clock = time.perf_counter()
@@ -44,13 +90,7 @@ def main() -> None:
           f"({time.perf_counter() - clock:.2f} s)")
     clock = time.perf_counter()
     result = run_fit(data, max_samples=args.max_samples)
-    total = time.perf_counter() - clock
-    print(f"{'stage':6} {'samples':>8} {'used':>6} {'params':>6} {'iter':>5} {'evals':>6} {'seconds':>8}")
-    for s in result.stages:
-        print(f"{s.stage:6} {s.samples:8d} {s.used:6d} {len(s.fitted):6d} {s.iterations:5d} {s.nfev:6d} "
-              f"{s.seconds:8.2f}")
-    print(f"total fit wall time {total:.2f} s (report included)")
-    print(result.report.to_text().split("\nfx0:")[0])
+    report(result, time.perf_counter() - clock, "fit")
 
 
 if __name__ == "__main__":

@@ -30,9 +30,10 @@ def default_tyre() -> tyrekit.Tyre:
     return tyrekit.Tyre.defaults()
 
 
-def run(*args: str, cwd: Optional[Path] = None) -> subprocess.CompletedProcess:
-    """The ``tyrekit`` command line with ``args``, as a user would run it (this Python, a new process)."""
-    return subprocess.run([sys.executable, "-m", "tyrekit", *args], capture_output=True, text=True, timeout=120,
+def run(*args: str, cwd: Optional[Path] = None, timeout: float = 120.0) -> subprocess.CompletedProcess:
+    """The ``tyrekit`` command line with ``args``, as a user would run it (this Python, a new process), stopped
+    after ``timeout`` seconds (a hang guard, not a speed test)."""
+    return subprocess.run([sys.executable, "-m", "tyrekit", *args], capture_output=True, text=True, timeout=timeout,
                           cwd=cwd)
 
 

@@ -12,8 +12,8 @@ Needs the optional dependencies scipy and matplotlib (and h5py for MAT v7.3 file
 
 from __future__ import annotations
 
-from tyrekit.fit.condition import (Tolerances, bin_average, compensate_drift, condition, find_levels, free_rolling,
-                                   label)
+from tyrekit.fit.condition import (DataWarning, Tolerances, bin_average, compensate_drift, condition, find_levels,
+                                   free_rolling, label)
 from tyrekit.fit.fitter import FitError, FitResult, Progress, StageOutcome, fit, fit_files
 from tyrekit.fit.data import (
     CHANNELS,
@@ -37,6 +37,7 @@ __all__ = [
     "CONSTRAINTS",
     "Dataset",
     "DataError",
+    "DataWarning",
     "FitError",
     "FitReport",
     "FitResult",

@@ -154,7 +154,7 @@ def levels_of_blocks(values: Array, segment: npt.NDArray[np.int64], tolerance: f
     cluster's block medians. A sample carries its block's level: the channel may wander inside the block (the
     load follows the forces on a rig by +-10 %) without leaving it. None if fewer than
     :data:`MIN_BLOCKS` blocks are long enough, or if a block holds several conditions (more than 10 % of its
-    samples farther than :func:`wander` from its median).
+    samples farther than :func:`wander` from its median). Why: docs/fitting.md#levels.
     """
     ids, start, counts = np.unique(segment, return_index=True, return_counts=True)
     long = counts >= min_samples

@@ -283,6 +283,7 @@ def implausible(channel: str, values: Array, vx: Optional[Array]) -> str:
     :data:`RADIUS_RANGE`, a slip ratio with |kappa| >= 0.9 (a wheel locked or stopped: -1 is what a rig writes when
     its wheel-speed channel is blanked) or a wheel speed giving V_x / Omega outside :data:`RADIUS_RANGE`, each on
     more than :data:`IMPLAUSIBLE_FRACTION` of the rolling samples (V_x >= :data:`ROLLING_SPEED`).
+    Why: docs/fitting.md#refused-channels.
     """
     finite = np.isfinite(values)
     if not values.size:
@@ -360,7 +361,8 @@ TTC_SI_UNITS: Dict[str, str] = {
 
 SLIP_CHANNELS = {"SL": "the effective rolling radius (the Magic Formula's kappa, 0 where F_x = 0)",
                  "SR": "the loaded radius (offset from kappa by R_l / R_e - 1 where F_x = 0)"}
-"""The slip ratios of a TTC file: (Omega R / V) - 1 with the radius each is computed from."""
+"""The slip ratios of a TTC file: (Omega R / V) - 1 with the radius each is computed from
+(docs/fitting.md#ttc-slip)."""
 
 
 def _from_ttc(source: str, columns: Mapping[str, Array], units: Mapping[str, str], slip: str,

@@ -300,7 +300,7 @@ def _refine(least_squares: Callable[..., object], tyre: Tyre, dataset: Dataset, 
     every channel of :data:`REFINE_TARGETS` on every sample (an even subset of at most ``max_samples``), each
     group of (kind of sweep, channel) weighted by 1 / (its RMS error at the start x sqrt(its samples)), so
     that each group counts the same and the cost is the sum of the groups' relative mean squares: the fit cannot
-    buy F_x with M_z. Every stage's constraints hold, at the levels of all the data.
+    buy F_x with M_z. Every stage's constraints hold, at the levels of all the data (docs/fitting.md#refinement).
     """
     clock = time.perf_counter()
     title = "all force and moment parameters together"

@@ -118,7 +118,8 @@ PASSES: Dict[str, Tuple[Tuple[Tuple[str, ...], Mapping[str, float]], ...]] = {
 keys), kept only where a pass lowers the cost. Other stages fit the keys that need no load, camber or pressure
 steps (:data:`NEEDS`), then all. M_x: the linear terms alone, then every term with the Besselink interaction on
 (its shape factors QSX5, QSX6, QSX9, QSX11 too). With those shapes at their defaults and only the amplitudes
-fitted, M_x was 9-11 % of its peak off on a synthetic MF 6.1 run and had R^2 < 0 on a real Calspan pair."""
+fitted, M_x was 9-11 % of its peak off on a synthetic MF 6.1 run and had R^2 < 0 on a real Calspan pair
+(docs/fitting.md#mx)."""
 
 STAGE_NAMES: Tuple[str, ...] = tuple(s.name for s in STAGES)
 

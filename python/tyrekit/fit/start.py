@@ -29,7 +29,7 @@ def generic_start(data: Dataset, size: Optional[str] = None) -> Tuple[Tyre, Tupl
     *_RANGE limits the span of the data (:func:`set_ranges`). UNLOADED_RADIUS, in this order of preference: from
     ``size`` (a tyre size such as "16x7.5-10" or "205/60R15", or a radius in metres, given by the user); the
     loaded radius extrapolated to zero load (:func:`radius_at_zero_load`); the size in the data's tyre id;
-    else the default, and the notes say which.
+    else the default, and the notes say which (docs/fitting.md#unloaded-radius).
     """
     tyre = Tyre.defaults()
     params = tyre.params
