@@ -14,6 +14,7 @@ from typing import Callable, Dict, Iterable, Mapping, Optional, Tuple, Union
 from tyrekit.io.dataset import Array, Dataset, PathLike, screen
 from tyrekit.io.errors import DataError
 from tyrekit.io.table import parse_table
+from tyrekit.io.text import read_text
 from tyrekit.io.ttc import read_ttc_dat, read_ttc_mat
 from tyrekit.io.tydex import read_tydex
 from tyrekit.io.units import CHANNELS
@@ -47,12 +48,16 @@ def read_csv(path: PathLike, column_map: Optional[ColumnMap] = None, *, delimite
     OSError
         If the file cannot be read.
     DataError
-        Naming the file (and line): an empty file, a malformed row, a map naming an unknown channel or a
+        Naming the file (and line): binary data, an empty file, a malformed row, a map naming an unknown channel or a
         missing column, or no normal load.
+
+    Warns
+    -----
+    DecodingWarning
+        For a file that is not UTF-8, read as cp1252 (docs/inputs-and-limits.md#reading-files).
     """
     name = os.fspath(path)
-    with open(name, newline="") as f:
-        return parse_csv(f.read(), name, column_map, delimiter=delimiter)
+    return parse_csv(read_text(name), name, column_map, delimiter=delimiter)
 
 
 def parse_csv(

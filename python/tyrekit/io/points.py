@@ -11,6 +11,7 @@ from typing import Tuple, Union
 
 from tyrekit.io.errors import DataError
 from tyrekit.io.table import Table, parse_table
+from tyrekit.io.text import read_text
 
 PathLike = Union[str, "os.PathLike[str]"]
 
@@ -36,12 +37,16 @@ def read_points(path: PathLike) -> Table:
     OSError
         If the file cannot be read.
     DataError
-        For a column that is not an input, a repeated column, no ``fz`` column, or a malformed row (naming the
-        line).
+        For binary data, a column that is not an input, a repeated column, no ``fz`` column, or a malformed row
+        (naming the line).
+
+    Warns
+    -----
+    DecodingWarning
+        For a file that is not UTF-8, read as cp1252 (docs/inputs-and-limits.md#reading-files).
     """
     name = os.fspath(path)
-    with open(name, newline="") as f:
-        return parse_points(f.read(), name)
+    return parse_points(read_text(name), name)
 
 
 def parse_points(text: str, source: str = "<string>") -> Table:

@@ -19,6 +19,7 @@ import numpy as np
 import numpy.typing as npt
 
 from tyrekit.io.errors import DataError
+from tyrekit.io.text import read_text
 
 Array = npt.NDArray[np.float64]
 PathLike = Union[str, "os.PathLike[str]"]
@@ -58,12 +59,16 @@ def read_table(path: PathLike, *, delimiter: str = ",", blank: Optional[float] =
     OSError
         If the file cannot be read.
     DataError
-        For an empty file, a row with a different number of fields than the header, or a field that is not a
-        number, naming the file and line.
+        For binary data, an empty file, a row with a different number of fields than the header, or a field that
+        is not a number, naming the file and line.
+
+    Warns
+    -----
+    DecodingWarning
+        For a file that is not UTF-8, read as cp1252 (docs/inputs-and-limits.md#reading-files).
     """
     name = os.fspath(path)
-    with open(name, newline="") as f:
-        return parse_table(f.read(), name, delimiter=delimiter, blank=blank)
+    return parse_table(read_text(name), name, delimiter=delimiter, blank=blank)
 
 
 def parse_table(text: str, source: str = "<string>", *, delimiter: str = ",", blank: Optional[float] = None) -> Table:

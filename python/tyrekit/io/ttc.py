@@ -27,6 +27,8 @@ from __future__ import annotations
 import contextlib
 import io
 import os
+import struct
+import zlib
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, BinaryIO, Dict, Iterable, Iterator, List, Mapping, Optional, Tuple, Union
 
@@ -35,6 +37,7 @@ import numpy.typing as npt
 
 from tyrekit.io.dataset import Array, Dataset, PathLike, Refused, implausible, screen
 from tyrekit.io.errors import DataError
+from tyrekit.io.text import read_text
 from tyrekit.io.units import KIND_OF_CHANNEL, to_si
 
 if TYPE_CHECKING:
@@ -188,12 +191,16 @@ def read_ttc_dat(path: PathLike, *, slip: str = "SL") -> Dataset:
     OSError
         If the file cannot be read.
     DataError
-        Naming the file: no line of channel names, units that do not match the names, rows that are not
+        Naming the file: binary data, no line of channel names, units that do not match the names, rows that are not
         numbers, no FZ or SA channel, or a unit that is not known.
+
+    Warns
+    -----
+    DecodingWarning
+        For a file that is not UTF-8, read as cp1252 (docs/inputs-and-limits.md#reading-files).
     """
     name = os.fspath(path)
-    with open(name, newline="") as f:
-        return parse_ttc_dat(f.read(), name, slip=slip)
+    return parse_ttc_dat(read_text(name), name, slip=slip)
 
 
 def parse_ttc_dat(text: str, source: str = "<string>", *, slip: str = "SL") -> Dataset:
@@ -389,14 +396,114 @@ def _opened(file: MatFile) -> Iterator[BinaryIO]:
 def _read_mat5(file: MatFile, name: str) -> Tuple[Dict[str, object], Dict[str, str]]:
     """The variables of a MAT v5 file (as scipy reads them) but ``channel``, and the ``channel`` unit table."""
     from scipy.io import loadmat
-    from scipy.io.matlab import MatReadError
 
+    with _opened(file) as f:
+        data = f.read()
+    _check_mat5(data, name)
     try:
-        raw = loadmat(file, squeeze_me=True, struct_as_record=False)
-    except (MatReadError, ValueError, NotImplementedError, TypeError) as e:
-        raise DataError(f"{name}: not a readable MAT v5 file: {e}") from None
+        raw = loadmat(io.BytesIO(data), squeeze_me=True, struct_as_record=False)
+    except Exception as e:  # scipy's parser raises what the bytes lead it to (IndexError, OSError, zlib.error, ...)
+        raise DataError(f"{name}: not a readable MAT v5 file: {_reason(e)}") from None
     units = _mat_units(raw.pop("channel", None))
     return raw, units
+
+
+MAT5_DATA_TYPES = frozenset({1, 2, 3, 4, 5, 6, 7, 9, 12, 13, 16, 17, 18})
+"""The types of MAT v5 data elements that hold numbers or text (miINT8 .. miUTF32)."""
+MAT5_MATRIX, MAT5_COMPRESSED = 14, 15
+"""The types of a matrix element (a variable, a cell, a field) and of a compressed one."""
+MAT5_ELEMENTS_OF_CLASS = {4: 1, 5: 3, **{c: 1 for c in range(6, 16)}}
+"""The data elements after its name of a matrix of each MATLAB class (char, sparse, the numbers), one more if it
+is complex; cells (1), structs (2) and objects (3) hold matrices."""
+
+
+def _check_mat5(data: bytes, name: str) -> None:
+    """DataError unless the data elements of a MAT v5 file are what scipy's reader will read.
+
+    scipy's reader trusts the tags: given a matrix tag where it reads numbers, or a type it does not know, it
+    crashes the interpreter (a segmentation fault) instead of raising (docs/inputs-and-limits.md#reading-files).
+    So every variable is walked first: each element of a known type, within its parent, and each matrix made of
+    the elements its class has. A file without the v5 header is left to scipy (MAT v4, or one it refuses).
+    """
+    order = {b"IM": "<", b"MI": ">"}.get(data[126:128]) if len(data) >= 128 else None
+    if order is None:
+        return
+    try:
+        for pos, kind, body in _mat5_elements(data[128:], order):
+            if kind == MAT5_COMPRESSED:
+                try:
+                    body = zlib.decompress(body)
+                except zlib.error as e:
+                    raise ValueError(f"the compressed variable at byte {128 + pos}: {e}") from None
+                kind, body = next(((k, b) for _, k, b in _mat5_elements(body, order)), (-1, b""))
+            if kind != MAT5_MATRIX:
+                raise ValueError(f"the variable at byte {128 + pos} is no matrix (data type {kind})")
+            _check_matrix(body, order)
+    except (ValueError, RecursionError) as e:
+        raise DataError(f"{name}: not a readable MAT v5 file: {e}") from None
+
+
+def _mat5_elements(data: bytes, order: str) -> Iterator[Tuple[int, int, bytes]]:
+    """(offset, type, contents) of each MAT v5 data element filling ``data``; ValueError for one that does not
+    fit."""
+    pos = 0
+    while pos < len(data):
+        if len(data) - pos < 8:
+            raise ValueError(f"{len(data) - pos} stray bytes at byte {pos} of {len(data)}")
+        first, size = struct.unpack_from(order + "II", data, pos)
+        if first >> 16:  # a small element: type and size in the first 4 bytes, at most 4 bytes of data
+            kind, size, start, end = first & 0xFFFF, first >> 16, pos + 4, pos + 8
+            if size > 4:
+                raise ValueError(f"a small data element of {size} bytes at byte {pos}")
+        else:
+            kind, start = first, pos + 8
+            end = start + size + (0 if kind == MAT5_COMPRESSED else -size % 8)
+        if start + size > len(data):
+            raise ValueError(f"a data element of {size} bytes at byte {pos} of {len(data)}")
+        yield pos, kind, data[start : start + size]
+        pos = end
+
+
+def _check_matrix(body: bytes, order: str) -> None:
+    """ValueError unless a matrix element's contents are flags, dimensions, name and what its class holds."""
+    if not body:
+        return  # an empty matrix (an empty cell)
+    parts = list(_mat5_elements(body, order))
+    if len(parts) < 3 or any(kind not in MAT5_DATA_TYPES for _, kind, _ in parts[:3]):
+        raise ValueError("a matrix without its flags, dimensions and name")
+    flags, dims = parts[0][2], parts[1][2]
+    if len(flags) < 8 or len(dims) < 8 or len(dims) % 4:
+        raise ValueError(f"a matrix with {len(flags)} bytes of flags and {len(dims)} of dimensions")
+    word = struct.unpack_from(order + "I", flags)[0]
+    klass, complex_ = word & 0xFF, bool(word & 0x800)
+    count = int(np.prod(struct.unpack(f"{order}{len(dims) // 4}i", dims), dtype=np.int64))
+    rest = parts[3:]
+    if klass in MAT5_ELEMENTS_OF_CLASS:
+        expected = MAT5_ELEMENTS_OF_CLASS[klass] + complex_
+        if len(rest) != expected:
+            raise ValueError(f"a matrix of class {klass} with {len(rest)} data elements, not {expected}")
+        odd = [kind for _, kind, _ in rest if kind not in MAT5_DATA_TYPES]
+        if odd:
+            raise ValueError(f"a matrix of class {klass} with data of type {odd[0]}, which holds no numbers")
+        return
+    if klass == 1:
+        matrices = rest
+    elif klass in (2, 3):
+        head = klass  # a struct's field name length and names; an object's class name before them
+        if len(rest) < head or any(kind not in MAT5_DATA_TYPES for _, kind, _ in rest[:head]):
+            raise ValueError("a struct without its field names")
+        length = struct.unpack_from(order + "i", rest[head - 2][2].ljust(4, b"\0"))[0]
+        names = len(rest[head - 1][2])
+        if length <= 0 or names % length:
+            raise ValueError(f"a struct of {names} bytes of field names {length} bytes long")
+        count *= names // length
+        matrices = rest[head:]
+    else:
+        raise ValueError(f"a variable of MATLAB class {klass}, which tyrekit does not read")
+    if len(matrices) != count or any(kind != MAT5_MATRIX for _, kind, _ in matrices):
+        raise ValueError(f"a cell or struct of {count} elements with {len(matrices)} matrices")
+    for _, _, contents in matrices:
+        _check_matrix(contents, order)
 
 
 def _read_mat73(file: MatFile, name: str) -> Tuple[Dict[str, object], Dict[str, str]]:
@@ -415,9 +522,21 @@ def _read_mat73(file: MatFile, name: str) -> Tuple[Dict[str, object], Dict[str, 
             }
             channel = f.get("channel")
             units = _h5_units(channel) if isinstance(channel, h5py.Group) else {}
-    except (OSError, KeyError, RuntimeError, TypeError, ValueError) as e:
-        raise DataError(f"{name}: not a readable MAT v7.3 (HDF5) file: {e}") from None
+    except Exception as e:  # h5py raises what the HDF5 library and the bytes lead it to
+        raise DataError(f"{name}: not a readable MAT v7.3 (HDF5) file: {_reason(e)}") from None
     return {k: v for k, v in variables.items() if v is not None}, units
+
+
+REASON_LENGTH = 200
+"""The longest text of a MAT parser's exception quoted in a DataError."""
+
+
+def _reason(e: Exception) -> str:
+    """What a MAT parser's exception says, with its type when the text alone does not say (e.g. "index out of
+    range"), cut to :data:`REASON_LENGTH` characters."""
+    text = " ".join(str(e).split())
+    reason = f"{type(e).__name__}: {text}" if text else type(e).__name__
+    return reason if len(reason) <= REASON_LENGTH else reason[:REASON_LENGTH] + "..."
 
 
 def _h5_units(channel: h5py.Group) -> Dict[str, str]:

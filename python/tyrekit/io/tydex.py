@@ -14,6 +14,7 @@ import numpy as np
 
 from tyrekit.io.dataset import Array, Dataset, PathLike, screen
 from tyrekit.io.errors import DataError
+from tyrekit.io.text import read_text
 from tyrekit.io.units import KIND_OF_CHANNEL, is_unit_of, to_si
 
 TYDEX_CHANNELS: Dict[str, str] = {
@@ -65,12 +66,16 @@ def read_tydex(path: PathLike) -> Dataset:
     OSError
         If the file cannot be read.
     DataError
-        Naming the file (and line): no **MEASURCHANNELS or **MEASURDATA section, a row that is not all numbers
-        or has the wrong count, no FZW channel, or a unit that is not known.
+        Naming the file (and line): binary data, no **MEASURCHANNELS or **MEASURDATA section, a row that is not
+        all numbers or has the wrong count, no FZW channel, or a unit that is not known.
+
+    Warns
+    -----
+    DecodingWarning
+        For a file that is not UTF-8, read as cp1252 (docs/inputs-and-limits.md#reading-files).
     """
     name = os.fspath(path)
-    with open(name, newline="") as f:
-        return parse_tydex(f.read(), name)
+    return parse_tydex(read_text(name), name)
 
 
 def parse_tydex(text: str, source: str = "<string>") -> Dataset:
