@@ -10,7 +10,8 @@ ValueErrors, OSError), as one line ``tyrekit: error: ...`` on stderr with exit s
 from __future__ import annotations
 
 import argparse
-from typing import Any, Protocol
+import math
+from typing import Any, Callable, Protocol, TypeVar
 
 PROG = "tyrekit"
 """The command's name, which starts every message."""
@@ -36,6 +37,38 @@ def one_line(e: BaseException) -> str:
         Its text with every run of white space one blank.
     """
     return " ".join(str(e).split()) or type(e).__name__
+
+
+Number = TypeVar("Number", int, float)
+
+
+def at_least(kind: Callable[[str], Number], minimum: Number) -> Callable[[str], Number]:
+    """An argparse ``type`` of the numbers of ``kind`` that are finite and at least ``minimum``.
+
+    Parameters
+    ----------
+    kind : int or float
+        The type of the number.
+    minimum : int or float
+        The smallest value accepted.
+
+    Returns
+    -------
+    callable
+        The converter: a text to its number, :class:`argparse.ArgumentTypeError` (one line, through
+        :class:`tyrekit.cli.main.Parser`) for a text that is no such number, NaN, infinity or less than ``minimum``.
+    """
+
+    def number(text: str) -> Number:
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+        if not (math.isfinite(value) and value >= minimum):
+            raise argparse.ArgumentTypeError(f"{text!r}: must be a finite number of at least {minimum}")
+        return value
+
+    return number
 
 
 class Commands(Protocol):

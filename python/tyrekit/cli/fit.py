@@ -14,7 +14,7 @@ import time
 import warnings
 from typing import Any, Callable, Dict, List, Tuple, Union
 
-from tyrekit.cli.common import PROG, Commands, UserError
+from tyrekit.cli.common import PROG, Commands, UserError, at_least
 from tyrekit.fit.fitter import LOSSES, MAX_SAMPLES, Progress, check_options, fit, load_files
 from tyrekit.fit.stages import STAGE_NAMES
 from tyrekit.io.tir import read_tir
@@ -80,21 +80,29 @@ def add_fit_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--loss", choices=LOSSES, default="linear", help="least-squares loss (default linear)")
     parser.add_argument(
         "--max-samples",
-        type=int,
+        type=at_least(int, 100),
         default=MAX_SAMPLES,
         metavar="N",
         help=f"largest number of samples per stage fit (default {MAX_SAMPLES})",
     )
     parser.add_argument(
         "--settle",
-        type=float,
+        type=at_least(float, 0.0),
         default=0.5,
         metavar="S",
         help="drop samples within S seconds of a change of condition (default 0.5)",
     )
-    parser.add_argument("--warmup", type=float, default=0.0, metavar="S", help="drop the first S seconds")
-    parser.add_argument("--warmup-blocks", type=int, default=0, metavar="N", help="drop the first N condition blocks")
-    parser.add_argument("--downsample", type=int, default=1, metavar="N", help="keep every N-th sample")
+    parser.add_argument(
+        "--warmup", type=at_least(float, 0.0), default=0.0, metavar="S", help="drop the first S seconds"
+    )
+    parser.add_argument(
+        "--warmup-blocks",
+        type=at_least(int, 0),
+        default=0,
+        metavar="N",
+        help="drop the first N condition blocks",
+    )
+    parser.add_argument("--downsample", type=at_least(int, 1), default=1, metavar="N", help="keep every N-th sample")
     parser.add_argument(
         "--drift",
         choices=("none", "reference"),
@@ -140,13 +148,9 @@ def fit_settings(args: argparse.Namespace) -> Tuple[Dict[str, Any], Dict[str, An
 
     Raises
     ------
-    UserError
-        For too few ``--max-samples``.
     tyrekit.fit.FitError
         For an unknown stage, parameter or loss.
     """
-    if args.max_samples < 100:
-        raise UserError(f"--max-samples must be at least 100, got {args.max_samples}")
     check_options(_split(args.stages), _split(args.fix), None, args.loss)
     conditioning: Union[Dict[str, Any], bool] = (
         False
@@ -201,8 +205,7 @@ def run(args: argparse.Namespace) -> int:
     Raises
     ------
     UserError
-        Without scipy (or matplotlib for ``--report``), for too few ``--max-samples`` or an output that cannot
-        be written.
+        Without scipy (or matplotlib for ``--report``), or for an output that cannot be written.
     """
     try:
         import scipy  # noqa: F401
@@ -216,6 +219,7 @@ def run(args: argparse.Namespace) -> int:
             import matplotlib  # noqa: F401
         except ImportError:
             raise UserError("--report needs matplotlib: python -m pip install 'tyrekit[fit]'") from None
+    start = read_tir(args.start) if args.start else None
     clock = time.perf_counter()
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -225,7 +229,6 @@ def run(args: argparse.Namespace) -> int:
     for refused in data.refused:
         print(f"{PROG}: {refused}", file=sys.stderr)
     print(f"{PROG}: {len(data)} samples from {len(args.data)} file(s)", file=sys.stderr)
-    start = read_tir(args.start) if args.start else None
     result = fit(data, start=start, progress=_progress(sys.stderr.isatty()), **fitting)
     deviation = result.write_tir(args.output)
     print(result.report.to_text())

@@ -16,6 +16,7 @@ files are the same whatever the scheduler, the number of workers or the order th
 from __future__ import annotations
 
 import csv
+import io
 import logging
 import math
 import os
@@ -27,6 +28,7 @@ from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple
 
 from tyrekit.fit.quality import StageMetrics
 from tyrekit.io.dataset import PathLike
+from tyrekit.io.text import read_text
 from tyrekit.io.tir import read_tir
 from tyrekit.views.key_figures import KeyFigures, key_figures
 
@@ -162,11 +164,18 @@ def read_manifest(path: PathLike) -> Tuple[TyreEntry, ...]:
     ------
     ManifestError
         Naming file and line.
+    OSError
+        If the file cannot be read.
+    tyrekit.io.DataError
+        For binary data (docs/inputs-and-limits.md#reading-files).
     """
     path = os.fspath(path)
     folder = os.path.dirname(os.path.abspath(path))
-    with open(path, newline="", encoding="utf-8-sig") as f:
-        rows = list(csv.reader(f))
+    reader = csv.reader(io.StringIO(read_text(path), newline=""))
+    try:
+        rows = list(reader)
+    except csv.Error as e:
+        raise ManifestError(f"{path}, line {reader.line_num}: {e}") from None
     if not rows:
         raise ManifestError(f"{path}: empty; needs a header with the columns tyre and path")
     header = [h.strip().lower() for h in rows[0]]

@@ -7,12 +7,14 @@ ISO-W axes and SI units (the units of :data:`CHANNELS`): Calspan TTC run files (
 :func:`read_many`). Points to evaluate (:func:`read_points`) and any CSV table of numbers (:func:`read_table`).
 Every reader has a parse twin that takes the file's text (bytes for MAT files): ``parse_tir``,
 ``parse_ttc_dat``, ``parse_ttc_mat``, ``parse_tydex``, ``parse_csv``, ``parse_points``, ``parse_table``.
+Text files are decoded as UTF-8 (a byte-order mark dropped), else as cp1252 with a :class:`DecodingWarning`;
+every refusal is a :class:`DataError` naming the file (docs/inputs-and-limits.md#reading-files).
 """
 
 from __future__ import annotations
 
 from tyrekit.io.dataset import Dataset, Dropped, LevelSet, Refused, implausible
-from tyrekit.io.errors import DataError
+from tyrekit.io.errors import DataError, DecodingWarning
 from tyrekit.io.measurements import READERS, ColumnMap, parse_csv, read_csv, read_many, read_measurements
 from tyrekit.io.points import INPUTS, parse_points, read_points
 from tyrekit.io.table import Table, parse_table, read_table
@@ -36,6 +38,7 @@ __all__ = [
     "CHANNELS",
     "ColumnMap",
     "DataError",
+    "DecodingWarning",
     "Dataset",
     "Dropped",
     "INCH",
