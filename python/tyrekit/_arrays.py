@@ -2,12 +2,33 @@
 
 from __future__ import annotations
 
-from typing import List, Tuple
+from typing import Any, List, Tuple
 
 import numpy as np
 import numpy.typing as npt
 
 Array = npt.NDArray[np.float64]
+
+INPUTS: Tuple[str, ...] = ("fz", "kappa", "alpha", "gamma", "phit", "vx", "p", "omega")
+"""The inputs of :meth:`tyrekit.Tyre.steady_state`, in its order."""
+NUMBER_KINDS = "biuf"
+"""numpy dtype kinds of the values an input may have: booleans, integers, floats."""
+
+
+def real_array(name: str, value: object) -> npt.NDArray[Any]:
+    """``value`` as a numpy array of real numbers, for the input ``name`` (docs/inputs-and-limits.md#inputs).
+
+    TypeError for None, a masked array (whose mask the core would not see) and values that are not real numbers:
+    text, dates and times, Python objects, complex numbers. The caller converts to float64.
+    """
+    if value is None:
+        raise TypeError(f"{name}: None is not a number (NaN marks a missing value)")
+    if isinstance(value, np.ma.MaskedArray):
+        raise TypeError(f"{name}: a masked array; pass value.filled(np.nan) to evaluate masked points as NaN")
+    array = np.asarray(value)
+    if array.dtype.kind not in NUMBER_KINDS:
+        raise TypeError(f"{name}: values of type {array.dtype} are not real numbers")
+    return array
 
 
 def flat(*values: npt.ArrayLike) -> Tuple[Tuple[int, ...], List[Array]]:

@@ -10,6 +10,7 @@ import numpy as np
 import numpy.typing as npt
 
 from tyrekit import _core
+from tyrekit._arrays import INPUTS, real_array
 from tyrekit.options import Options, resolve
 from tyrekit.result import SteadyState
 
@@ -272,7 +273,8 @@ class Tyre:
             For an option value the core does not accept (the message lists the valid ones), inputs that do not
             broadcast, or parameters the equations cannot use (e.g. FNOMIN <= 0).
         TypeError
-            For a keyword that is neither an input nor a field of :class:`Options`.
+            For a keyword that is neither an input nor a field of :class:`Options`, and for an input that is None,
+            a masked array, or not real numbers (text, dates and times, objects, complex numbers).
         """
         chosen = resolve(options, changes)
         params = self.params
@@ -284,7 +286,9 @@ class Tyre:
             shape: Tuple[int, ...] = ()
             flat = [row[i : i + 1] for i in range(len(given))]
         else:
-            arrays = np.broadcast_arrays(*(np.asarray(a, dtype=np.float64) for a in given))
+            arrays = np.broadcast_arrays(
+                *(real_array(n, a).astype(np.float64, copy=False) for n, a in zip(INPUTS, given))
+            )
             shape = arrays[0].shape
             flat = [np.ascontiguousarray(a.ravel(), dtype=np.float64) for a in arrays]
         table = self.evaluate_table(*flat[:7], omega=flat[7] if omega is not None else None, options=chosen)
@@ -351,7 +355,15 @@ class Tyre:
         -------
         StraightRunning
             The equivalents, offsets and stiffnesses.
+
+        Raises
+        ------
+        ValueError
+            For a load that is not positive (or NaN): the equivalents divide by stiffnesses that vanish with the
+            load, and the pneumatic trail's equivalent diverges as 1/F_z (docs/outputs.md#straight-running).
         """
+        if fz is not None and not fz > 0.0:
+            raise ValueError(f"straight_running: fz = {fz} N: the load must be positive")
         params = self.params
         values = self._core.straight_running(
             float(params["FNOMIN"] if fz is None else fz),

@@ -7,16 +7,14 @@ per line, SI units (:data:`tyrekit.io.CHANNELS`).
 from __future__ import annotations
 
 import os
-from typing import Tuple, Union
+from typing import Union
 
+from tyrekit._arrays import INPUTS
 from tyrekit.io.errors import DataError
 from tyrekit.io.table import Table, parse_table
 from tyrekit.io.text import read_text
 
 PathLike = Union[str, "os.PathLike[str]"]
-
-INPUTS: Tuple[str, ...] = ("fz", "kappa", "alpha", "gamma", "phit", "vx", "p", "omega")
-"""The inputs of :meth:`tyrekit.Tyre.steady_state`, in its order: the columns a points file may have."""
 
 
 def read_points(path: PathLike) -> Table:
