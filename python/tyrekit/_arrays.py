@@ -16,7 +16,7 @@ NUMBER_KINDS = "biuf"
 
 
 def real_array(name: str, value: object) -> npt.NDArray[Any]:
-    """``value`` as a numpy array of real numbers, for the input ``name`` (docs/inputs-and-limits.md#inputs).
+    """``value`` as a numpy array of real numbers, for the input ``name`` (docs/inputs-and-limits.md#input-types).
 
     TypeError for None, a masked array (whose mask the core would not see) and values that are not real numbers:
     text, dates and times, Python objects, complex numbers. The caller converts to float64.

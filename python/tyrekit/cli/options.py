@@ -1,8 +1,9 @@
 """The evaluation flags of the commands, built from the fields of :class:`tyrekit.Options` in one place.
 
 Every field becomes a flag named after it (``slip_angle`` -> ``--slip-angle``): a text field takes one of its
-valid values, a number field a number, and a true/false field is a switch, ``--no-NAME`` for one that is on by
-default (``--no-limits``), ``--NAME`` for one that is off (``--turn-slip``). The help is the field's text.
+valid values, a number field (a count: ``--threads``) a whole number of at least 1, and a true/false field is a
+switch, ``--no-NAME`` for one that is on by default (``--no-limits``), ``--NAME`` for one that is off
+(``--turn-slip``). The help is the field's text.
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ import argparse
 import dataclasses
 import typing
 
+from tyrekit.cli.common import at_least
 from tyrekit.options import OPTION_FIELDS, Options
 
 
@@ -44,8 +46,10 @@ def add_option_flags(parser: argparse.ArgumentParser) -> None:
                 choices=f.metadata["choices"],
                 help=f"{text} (default {f.default})",
             )
-        else:
-            group.add_argument(flag, dest=f.name, default=f.default, type=kind, metavar=f.name.upper(), help=text)
+        else:  # a count (threads): a whole number of at least 1
+            group.add_argument(
+                flag, dest=f.name, default=f.default, type=at_least(kind, 1), metavar=f.name.upper(), help=text
+            )
 
 
 def options_of(args: argparse.Namespace) -> Options:
