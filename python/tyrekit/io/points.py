@@ -9,7 +9,7 @@ from __future__ import annotations
 import os
 from typing import Union
 
-from tyrekit._arrays import INPUTS
+from tyrekit._arrays import INPUTS as INPUTS  # re-exported: the columns a points file may have
 from tyrekit.io.errors import DataError
 from tyrekit.io.table import Table, parse_table
 from tyrekit.io.text import read_text
