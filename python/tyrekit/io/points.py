@@ -7,15 +7,14 @@ per line, SI units (:data:`tyrekit.io.CHANNELS`).
 from __future__ import annotations
 
 import os
-from typing import Tuple, Union
+from typing import Union
 
+from tyrekit._arrays import INPUTS as INPUTS  # re-exported: the columns a points file may have
 from tyrekit.io.errors import DataError
 from tyrekit.io.table import Table, parse_table
+from tyrekit.io.text import read_text
 
 PathLike = Union[str, "os.PathLike[str]"]
-
-INPUTS: Tuple[str, ...] = ("fz", "kappa", "alpha", "gamma", "phit", "vx", "p", "omega")
-"""The inputs of :meth:`tyrekit.Tyre.steady_state`, in its order: the columns a points file may have."""
 
 
 def read_points(path: PathLike) -> Table:
@@ -36,12 +35,16 @@ def read_points(path: PathLike) -> Table:
     OSError
         If the file cannot be read.
     DataError
-        For a column that is not an input, a repeated column, no ``fz`` column, or a malformed row (naming the
-        line).
+        For binary data, a column that is not an input, a repeated column, no ``fz`` column, or a malformed row
+        (naming the line).
+
+    Warns
+    -----
+    DecodingWarning
+        For a file that is not UTF-8, read as cp1252 (docs/inputs-and-limits.md#reading-files).
     """
     name = os.fspath(path)
-    with open(name, newline="") as f:
-        return parse_points(f.read(), name)
+    return parse_points(read_text(name), name)
 
 
 def parse_points(text: str, source: str = "<string>") -> Table:
