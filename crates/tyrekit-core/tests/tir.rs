@@ -1,7 +1,7 @@
 //! The `.tir` reader and writer on the public property files in `tests/data/tir` and on malformed text.
 
 use std::path::{Path, PathBuf};
-use tyrekit_core::tir::{parse_tir, read_tir, write_tir, TirError};
+use tyrekit_core::tir::{parse_tir, parse_tir_bytes, read_tir, write_tir, TirError};
 use tyrekit_core::tyre::{Entry, FileFormat, Table, Tyre};
 
 fn data(name: &str) -> PathBuf {
@@ -600,6 +600,31 @@ fn binary_files_are_errors_naming_the_line() {
     assert_eq!((e.line, e.key.as_deref()), (Some(3), None), "{e}");
     let missing = read_tir(&dir.join("none.tir")).unwrap_err();
     assert_eq!(missing.line, None);
+}
+
+#[test]
+fn windows_text_is_read_as_cp1252_with_a_warning() {
+    let text = std::fs::read_to_string(data("MagicFormula61_Parameters.tir")).unwrap();
+    let utf8 = parse_tir(&text, "utf8").unwrap();
+    let (head, tail) = text.split_at(text.find('\n').unwrap() + 1);
+    // A comment and a text value as a Windows tool writes them: a degree sign 0xB0, an en dash 0x96.
+    let mut bytes = head.as_bytes().to_vec();
+    bytes.extend_from_slice(b"$ measured at 20\xb0C \x96 dry\r\n");
+    bytes.extend_from_slice(tail.as_bytes());
+    let windows = parse_tir_bytes(&bytes, "windows.tir").unwrap();
+    assert_eq!(windows.params, utf8.params);
+    assert_eq!(
+        windows.warnings.first().map(String::as_str),
+        Some("windows.tir:2: not UTF-8 (byte 0xb0); read as cp1252")
+    );
+    let titled = format!("{head}[X]\nNOTE = '20\u{b0}C \u{2013} dry'\n{tail}");
+    let mut bytes = head.as_bytes().to_vec();
+    bytes.extend_from_slice(b"[X]\nNOTE = '20\xb0C \x96 dry'\n");
+    bytes.extend_from_slice(tail.as_bytes());
+    assert_eq!(
+        parse_tir_bytes(&bytes, "w").unwrap().text("NOTE"),
+        parse_tir(&titled, "u").unwrap().text("NOTE")
+    );
 }
 
 #[test]

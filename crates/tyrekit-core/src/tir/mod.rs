@@ -68,19 +68,44 @@ pub fn read_tir(path: &Path) -> Result<Tyre, TirError> {
     parse_tir_bytes(&bytes, &file)
 }
 
-/// Parse the bytes of a property file; bytes that are not UTF-8 are an error naming their line, `source`
-/// names the file in errors.
+/// Parse the bytes of a property file; `source` names the file in errors and warnings.
+///
+/// UTF-8 text is read as it is. Bytes that are not UTF-8 are read as Windows code page 1252 (the degree and
+/// micro signs of files written on Windows), with a warning naming the line of the first such byte
+/// (docs/tir-format.md#encoding). Binary data is refused by the control characters it holds.
 pub fn parse_tir_bytes(bytes: &[u8], source: &str) -> Result<Tyre, TirError> {
-    let text = std::str::from_utf8(bytes).map_err(|e| {
-        let valid = std::str::from_utf8(&bytes[..e.valid_up_to()]).unwrap_or_default();
-        TirError {
-            file: source.to_string(),
-            line: Some(line::line_number_after(valid)),
-            key: None,
-            message: "binary data (not UTF-8 text)".to_string(),
+    match std::str::from_utf8(bytes) {
+        Ok(text) => parse_tir(text, source),
+        Err(e) => {
+            let (valid, rest) = bytes.split_at(e.valid_up_to());
+            let line = line::line_number_after(std::str::from_utf8(valid).unwrap_or_default());
+            let byte = rest.first().copied().unwrap_or_default();
+            let text: String = bytes.iter().map(|&b| cp1252(b)).collect();
+            let mut tyre = parse_tir(&text, source)?;
+            tyre.warnings.insert(
+                0,
+                format!("{source}:{line}: not UTF-8 (byte 0x{byte:02x}); read as cp1252"),
+            );
+            Ok(tyre)
         }
-    })?;
-    parse_tir(text, source)
+    }
+}
+
+/// The character of byte `b` in Windows code page 1252: Latin-1 but for 0x80-0x9F, where cp1252 has
+/// typographic signs; its five undefined bytes stay the Latin-1 control characters, which the reader
+/// refuses as binary.
+fn cp1252(b: u8) -> char {
+    const HIGH: [char; 32] = [
+        '\u{20AC}', '\u{81}', '\u{201A}', '\u{192}', '\u{201E}', '\u{2026}', '\u{2020}',
+        '\u{2021}', '\u{2C6}', '\u{2030}', '\u{160}', '\u{2039}', '\u{152}', '\u{8D}', '\u{17D}',
+        '\u{8F}', '\u{90}', '\u{2018}', '\u{2019}', '\u{201C}', '\u{201D}', '\u{2022}', '\u{2013}',
+        '\u{2014}', '\u{2DC}', '\u{2122}', '\u{161}', '\u{203A}', '\u{153}', '\u{9D}', '\u{17E}',
+        '\u{178}',
+    ];
+    match b {
+        0x80..=0x9F => HIGH[usize::from(b - 0x80)],
+        _ => char::from(b),
+    }
 }
 
 /// Parse property-file text; `source` names it in errors.
