@@ -123,6 +123,84 @@ def test_defaults_are_longvl_and_inflpres(mf61: tyrekit.Tyre) -> None:
     assert explicit.fy == out.fy
 
 
+@pytest.mark.parametrize(
+    "changes",
+    [{}, {"limits": False}, {"variant": "book"}, {"turn_slip": True}, {"formulation": "mf52"}, {"formulation": "mf62"}],
+)
+def test_selected_outputs_equal_the_full_evaluation_bit_for_bit(mf61: tyrekit.Tyre, changes: dict) -> None:
+    rng = np.random.default_rng(7)
+    inputs = dict(
+        fz=rng.uniform(-500.0, 9000.0, 40),
+        kappa=rng.uniform(-0.5, 0.5, 40),
+        alpha=rng.uniform(-0.5, 0.5, 40),
+        gamma=rng.uniform(-0.15, 0.15, 40),
+        phit=rng.uniform(-0.3, 0.3, 40),
+        vx=rng.uniform(-5.0, 30.0, 40),
+    )
+    full = mf61.steady_state(**inputs, **changes)
+    point = {k: float(v[3]) for k, v in inputs.items()}
+    full_point = mf61.steady_state(**point, **changes)
+    for outputs in [("fx",), ("fy",), ("mz", "fx"), ("re",), ("rl", "cz"), ("sigmax",), ("two_a",), tyrekit.FORCES]:
+        some = mf61.steady_state(**inputs, outputs=outputs, **changes)
+        assert some.names == tuple(outputs)
+        one = mf61.steady_state(**point, outputs=outputs, **changes)
+        for name in outputs:
+            np.testing.assert_array_equal(getattr(some, name).view(np.int64), getattr(full, name).view(np.int64))
+            assert np.float64(getattr(one, name)).view(np.int64) == np.float64(getattr(full_point, name)).view(np.int64)
+            assert getattr(one, name) == getattr(full, name)[3] or np.isnan(getattr(one, name))
+        table = mf61.evaluate_table(
+            *(np.ascontiguousarray(inputs[k]) for k in ("fz", "kappa", "alpha", "gamma", "phit", "vx")),
+            np.full(40, mf61.params["INFLPRES"]),
+            options=tyrekit.Options(**changes),
+            outputs=outputs,
+        )
+        assert table.shape == (40, len(outputs))
+        for j, name in enumerate(outputs):
+            np.testing.assert_array_equal(table[:, j], getattr(full, name))
+
+
+def test_an_output_not_asked_for_is_attribute_error(mf61: tyrekit.Tyre) -> None:
+    out = mf61.steady_state(5000.0, alpha=[0.0, 0.1], outputs=("fy", "mz"))
+    assert out.names == ("fy", "mz") and out.units == ("N", "N m") and list(out.as_dict()) == ["fy", "mz"]
+    assert out.shape == (2,)
+    with pytest.raises(AttributeError, match="'fx' was not computed.*fy, mz"):
+        _ = out.fx
+    assert not hasattr(out, "rl")
+    with pytest.raises(AttributeError, match="no attribute 'force'"):
+        _ = out.force  # type: ignore[attr-defined]
+
+
+@pytest.mark.parametrize("outputs", [("fx", "Fy"), ("fx", "fx"), (), "force"])
+def test_bad_outputs_are_value_error_listing_the_outputs(mf61: tyrekit.Tyre, outputs: object) -> None:
+    with pytest.raises(ValueError, match="outputs"):
+        mf61.steady_state(5000.0, outputs=outputs)  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="outputs"):
+        mf61.steady_state([5000.0], outputs=outputs)  # type: ignore[arg-type]
+
+
+def test_outputs_are_views_of_one_block(mf61: tyrekit.Tyre) -> None:
+    out = mf61.steady_state(np.full((3, 4), 5000.0), alpha=0.05)
+    assert out.fx.shape == (3, 4) and out.fx.flags.c_contiguous
+    assert out.fx.base is not None and out.fx.base is out.mz.base  # rows of one (29, N) block, not copies
+
+
+def test_a_parameter_set_after_an_evaluation_is_used_by_the_next(mf61: tyrekit.Tyre) -> None:
+    before = mf61.steady_state(5000.0, alpha=0.05).fy
+    mf61.params["PDY1"] = 2.0 * mf61.params["PDY1"]
+    after = mf61.steady_state(5000.0, alpha=0.05).fy
+    again = tyrekit.parse_tir(mf61.to_tir_string(), "copy").steady_state(5000.0, alpha=0.05).fy
+    assert after != before and after == again
+
+
+def test_one_point_of_numbers_is_a_numpy_scalar_as_an_array_of_one(mf61: tyrekit.Tyre) -> None:
+    one = mf61.steady_state(5000, kappa=0.05, alpha=0.03, gamma=0.01, vx=20.0, p=2.2e5, omega=60.0)
+    array = mf61.steady_state(np.float64(5000.0), kappa=0.05, alpha=0.03, gamma=0.01, vx=20.0, p=2.2e5, omega=60.0)
+    assert all(type(v) is np.float64 for v in one.as_dict().values())
+    assert one.as_dict().keys() == array.as_dict().keys()
+    for name, value in one.as_dict().items():
+        assert value.tobytes() == np.asarray(getattr(array, name)).tobytes(), name
+
+
 def test_mismatched_shapes_are_value_error(default_tyre: tyrekit.Tyre) -> None:
     with pytest.raises(ValueError):
         default_tyre.steady_state(np.ones(3), alpha=np.ones(4))

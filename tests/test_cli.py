@@ -135,3 +135,26 @@ def test_info_reports_key_figures() -> None:
 def test_usage_error_exits_2() -> None:
     result = run("eval")
     assert result.returncode == 2 and "Traceback" not in result.stderr
+
+
+def test_eval_outputs_writes_only_those_columns(tmp_path: Path) -> None:
+    everything, some = tmp_path / "all.csv", tmp_path / "some.csv"
+    points = str(EXAMPLES / "points.csv")
+    assert run("eval", str(MF61), "-i", points, "-o", str(everything)).returncode == 0
+    result = run("eval", str(MF61), "-i", points, "-o", str(some), "--outputs", "mz,fx,rl")
+    assert result.returncode == 0, result.stderr
+    with open(everything, newline="") as f:
+        full = list(csv.DictReader(f))
+    with open(some, newline="") as f:
+        reader = csv.DictReader(f)
+        rows = list(reader)
+    inputs = [f"{c}_in" for c in ("fz", "kappa", "alpha", "gamma", "vx")]
+    assert reader.fieldnames == inputs + ["mz", "fx", "rl"]
+    assert rows == [{k: r[k] for k in inputs + ["mz", "fx", "rl"]} for r in full]
+
+
+def test_eval_unknown_output_is_one_line(tmp_path: Path) -> None:
+    result = run(
+        "eval", str(MF61), "-i", str(EXAMPLES / "points.csv"), "-o", str(tmp_path / "o.csv"), "--outputs", "fx,Mz"
+    )
+    assert_one_line_error(result, "--outputs", "unknown output 'Mz'", "fx, fy, fz")

@@ -42,5 +42,5 @@ def test_broadcasts_numbers_and_arrays() -> None:
 
 
 def test_unknown_output_is_refused() -> None:
-    with pytest.raises(ValueError, match="unknown outputs force"):
+    with pytest.raises(ValueError, match="unknown output 'force'"):
         tkd.steady_state(tyrekit.example_tyre(), 4000.0, outputs=("fx", "force"))

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from importlib.metadata import PackageNotFoundError, version
 
-from tyrekit._core import OUTPUT_NAMES, OUTPUT_UNITS, TirError
+from tyrekit._core import FORCES, OUTPUT_NAMES, OUTPUT_UNITS, TirError
 from tyrekit.compat import MFEVAL_COLUMNS, mfeval
 from tyrekit.examples import example_tyre
 from tyrekit.io.tir import parse_tir, read_tir
@@ -36,6 +36,7 @@ except PackageNotFoundError:
     __version__ = "unknown"
 
 __all__ = [
+    "FORCES",
     "KeyFigures",
     "MFEVAL_COLUMNS",
     "OUTPUT_NAMES",

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from typing import Any, Optional, Tuple, final
+from typing import Any, Optional, Sequence, Tuple, final
 
 import numpy as np
 import numpy.typing as npt
@@ -20,6 +20,7 @@ class TirError(ValueError):
 
 OUTPUT_NAMES: Tuple[str, ...]
 OUTPUT_UNITS: Tuple[str, ...]
+FORCES: Tuple[str, ...]
 VARIANTS: Tuple[str, ...]
 SLIP_ANGLE_INPUTS: Tuple[str, ...]
 CAMBER_INPUTS: Tuple[str, ...]
@@ -67,6 +68,35 @@ class Tyre:
         p: npt.NDArray[np.float64],
         omega: Optional[npt.NDArray[np.float64]],
         options: Options,
+        outputs: Optional[Sequence[str]] = None,
+    ) -> npt.NDArray[np.float64]: ...
+    def evaluate_point(
+        self,
+        fz: object,
+        kappa: object,
+        alpha: object,
+        gamma: object,
+        phit: object,
+        vx: object,
+        p: object,
+        omega: object,
+        options: Options,
+        outputs: Optional[Sequence[str]] = None,
+    ) -> Optional[npt.NDArray[np.float64]]: ...
+    def evaluate_variants(
+        self,
+        names: Sequence[str],
+        values: npt.NDArray[np.float64],
+        fz: npt.NDArray[np.float64],
+        kappa: npt.NDArray[np.float64],
+        alpha: npt.NDArray[np.float64],
+        gamma: npt.NDArray[np.float64],
+        phit: npt.NDArray[np.float64],
+        vx: npt.NDArray[np.float64],
+        p: npt.NDArray[np.float64],
+        omega: Optional[npt.NDArray[np.float64]],
+        options: Options,
+        outputs: Optional[Sequence[str]] = None,
     ) -> npt.NDArray[np.float64]: ...
     def straight_running(self, fz: float, p: float, vx: float) -> dict[str, float]: ...
 

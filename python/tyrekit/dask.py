@@ -23,6 +23,7 @@ import numpy.typing as npt
 from tyrekit import _core
 from tyrekit.io.tir import parse_tir
 from tyrekit.options import Options, resolve
+from tyrekit.result import output_names
 from tyrekit.tyre import Tyre
 
 
@@ -51,7 +52,8 @@ def steady_state(
         broadcast against each other and chunked like the broadcast dask inputs (``vx`` and ``p`` default to the
         file's LONGVL and INFLPRES).
     outputs : sequence of str, optional
-        Names of :data:`tyrekit.OUTPUT_NAMES` to return (default all); all of them share one evaluation per block.
+        Names of :data:`tyrekit.OUTPUT_NAMES` to return (default all); all of them share one evaluation per block,
+        which works out only what they need (docs/outputs.md#selection).
     options : Options, optional
         How to evaluate; default ``Options()``.
     **changes : Any
@@ -67,10 +69,7 @@ def steady_state(
     ValueError
         For an unknown output name, an option the core does not accept, or inputs that do not broadcast.
     """
-    names = tuple(outputs) if outputs is not None else tuple(_core.OUTPUT_NAMES)
-    unknown = [n for n in names if n not in _core.OUTPUT_NAMES]
-    if unknown:
-        raise ValueError(f"unknown outputs {', '.join(unknown)}; outputs: {', '.join(_core.OUTPUT_NAMES)}")
+    names = output_names(outputs) if outputs is not None else tuple(_core.OUTPUT_NAMES)
     params = tyre.params
     values = [
         fz,
@@ -84,28 +83,27 @@ def steady_state(
     arrays = da.broadcast_arrays(
         *[v if isinstance(v, da.Array) else da.from_array(np.asarray(v, dtype=np.float64)) for v in values]
     )
-    columns = [_core.OUTPUT_NAMES.index(n) for n in names]
     chosen = resolve(options, changes)
     table = da.map_blocks(
         _block,
         *arrays,
         tir=tyre.to_tir_string(),
-        columns=columns,
+        names=names,
         options=chosen,
         dtype=np.float64,
         new_axis=arrays[0].ndim,
-        chunks=arrays[0].chunks + ((len(columns),),),
+        chunks=arrays[0].chunks + ((len(names),),),
         meta=np.empty((0,) * (arrays[0].ndim + 1), dtype=np.float64),
     )
     return {name: table[..., k] for k, name in enumerate(names)}
 
 
 def _block(
-    *inputs: npt.NDArray[np.float64], tir: str, columns: Sequence[int], options: Options
+    *inputs: npt.NDArray[np.float64], tir: str, names: Sequence[str], options: Options
 ) -> npt.NDArray[np.float64]:
-    """The outputs ``columns`` of one block of inputs, stacked along a new last axis."""
-    result = _tyre(tir).steady_state(*inputs, options=options)
-    return np.stack([getattr(result, _core.OUTPUT_NAMES[c]) for c in columns], axis=-1)
+    """The outputs ``names`` of one block of inputs (only they are computed), stacked along a new last axis."""
+    result = _tyre(tir).steady_state(*inputs, outputs=names, options=options)
+    return np.stack([getattr(result, name) for name in names], axis=-1)
 
 
 @functools.lru_cache(maxsize=8)

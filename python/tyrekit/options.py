@@ -122,6 +122,9 @@ class Options:
         return dataclasses.replace(self, **changes)
 
 
+DEFAULT = Options()
+"""``Options()``, the options of a call given none: one object, so that the core reuses the model it built for
+it."""
 OPTION_FIELDS: Tuple[str, ...] = tuple(f.name for f in dataclasses.fields(Options))
 """Names of the fields of :class:`Options`, in order."""
 
@@ -150,7 +153,7 @@ def resolve(options: Optional[Options], changes: Mapping[str, Any], default: Opt
     ValueError
         For a value the field does not accept.
     """
-    base = options if options is not None else default if default is not None else Options()
+    base = options if options is not None else default if default is not None else DEFAULT
     return base.replace(**changes) if changes else base
 
 

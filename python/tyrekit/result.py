@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
-from typing import TYPE_CHECKING, Dict, Tuple
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Dict, Mapping, Sequence, Tuple
 
 import numpy as np
 import numpy.typing as npt
@@ -14,16 +14,47 @@ if TYPE_CHECKING:
     import pandas
 
 Array = npt.NDArray[np.float64]
+POSITIONS: Mapping[str, int] = {name: i for i, name in enumerate(_core.OUTPUT_NAMES)}
+"""The position of every output in :data:`tyrekit.OUTPUT_NAMES`."""
 
 
-@dataclass(eq=False)
+def output_names(outputs: Sequence[str]) -> Tuple[str, ...]:
+    """Check the names of outputs to compute.
+
+    Parameters
+    ----------
+    outputs : sequence of str
+        Names of :data:`tyrekit.OUTPUT_NAMES`, in the order wanted.
+
+    Returns
+    -------
+    tuple of str
+        The names.
+
+    Raises
+    ------
+    ValueError
+        For a name that is not an output (the message lists the outputs), a repeated one, or none at all.
+    """
+    names = (outputs,) if isinstance(outputs, str) else tuple(outputs)
+    unknown = [n for n in names if n not in POSITIONS]
+    if unknown:
+        raise ValueError(f"unknown output {unknown[0]!r}; outputs: {', '.join(_core.OUTPUT_NAMES)}")
+    if len(set(names)) != len(names) or not names:
+        raise ValueError(f"outputs must name each output once and at least one, got {names!r}")
+    return names
+
+
+@dataclass(eq=False, init=False, repr=False)
 class SteadyState:
     """Steady-state forces, moments and extras, ISO-W (TYDEX W) contact-point axes, SI units.
 
-    Every attribute is a float64 array shaped like the broadcast inputs; scalar inputs give numpy float64
-    scalars (shape ()), as numpy's own functions do.
+    Every attribute is a float64 array shaped like the broadcast inputs, a view of one row of the core's (k, N)
+    result; scalar inputs give numpy float64 scalars (shape ()), as numpy's own functions do.
     The order of the attributes is :data:`tyrekit.OUTPUT_NAMES` (MFeval's output order without iKya).
     A point whose inputs are not numbers gives NaN in every output of that point only.
+    An evaluation asked for some outputs only (``outputs=`` of :meth:`tyrekit.Tyre.steady_state`) has those
+    (:attr:`names`); asking for another raises AttributeError.
     """
 
     fx: Array
@@ -85,49 +116,84 @@ class SteadyState:
     kxk: Array
     """Longitudinal slip stiffness K_x_kappa [N] (4.E15)."""
 
+    def __init__(self, rows: Array, names: Sequence[str] = _core.OUTPUT_NAMES) -> None:
+        """The outputs ``names`` from their values, one row each.
+
+        Parameters
+        ----------
+        rows : numpy.ndarray
+            (k, ...) float64 values: row j, of the shape of every output, is output ``names[j]``.
+        names : sequence of str
+            Names of :data:`tyrekit.OUTPUT_NAMES` (default all of them, in order).
+        """
+        self._rows = rows
+        self._positions = POSITIONS if names is _core.OUTPUT_NAMES else {n: j for j, n in enumerate(names)}
+
     @classmethod
-    def from_table(cls, table: Array, shape: Tuple[int, ...]) -> SteadyState:
-        """Build from an (N, 29) table in :data:`OUTPUT_NAMES` order; each output is a view of a column.
+    def from_table(cls, table: Array, shape: Tuple[int, ...], names: Sequence[str] = _core.OUTPUT_NAMES) -> SteadyState:
+        """Build from an (N, k) table, one column per output; each output is a column reshaped to ``shape``.
 
         Parameters
         ----------
         table : numpy.ndarray
-            (N, 29) outputs, as :meth:`tyrekit.Tyre.evaluate_table` gives them.
+            (N, k) outputs, as :meth:`tyrekit.Tyre.evaluate_table` gives them.
         shape : tuple of int
             The shape of every output (N points in all; ``()`` gives numpy scalars).
+        names : sequence of str
+            The output of each column (default all of :data:`tyrekit.OUTPUT_NAMES`, in order).
 
         Returns
         -------
         SteadyState
             The outputs.
         """
-        columns = np.asarray(table, dtype=np.float64).T.reshape((len(_core.OUTPUT_NAMES),) + tuple(shape))
-        return cls(*columns)
+        table = np.asarray(table, dtype=np.float64)
+        return cls(table.T.reshape((table.shape[1],) + tuple(shape)), names)
+
+    if not TYPE_CHECKING:
+
+        def __getattr__(self, name: str) -> Array:
+            # Called for an attribute not set yet: an output, the first time it is asked for.
+            positions = self.__dict__.get("_positions", {})
+            if name in positions:
+                value = self.__dict__["_rows"][positions[name]]
+                self.__dict__[name] = value
+                return value
+            if name in POSITIONS:
+                raise AttributeError(
+                    f"output {name!r} was not computed: the evaluation asked for {', '.join(self.names)} only "
+                    f"(pass outputs=(..., {name!r}) to compute it)"
+                )
+            raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+
+    def __repr__(self) -> str:
+        return f"SteadyState(shape={self.shape}, outputs={', '.join(self.names)})"
 
     @property
     def names(self) -> Tuple[str, ...]:
-        """Names of the outputs, in order."""
-        return _core.OUTPUT_NAMES
+        """Names of the outputs computed, in order."""
+        return tuple(self._positions)
 
     @property
     def units(self) -> Tuple[str, ...]:
         """Units of the outputs, in the order of :attr:`names`."""
-        return _core.OUTPUT_UNITS
+        return tuple(_core.OUTPUT_UNITS[POSITIONS[n]] for n in self._positions)
 
     @property
     def shape(self) -> Tuple[int, ...]:
         """Shape of every output array (the broadcast shape of the inputs)."""
-        return self.fx.shape
+        shape: Tuple[int, ...] = self._rows.shape[1:]
+        return shape
 
     def as_dict(self) -> Dict[str, Array]:
-        """The outputs as a new ``{name: array}`` dict, in order.
+        """The outputs computed as a new ``{name: array}`` dict, in order.
 
         Returns
         -------
         dict of str to numpy.ndarray
-            Every output by name.
+            Every output computed, by name.
         """
-        return {f.name: getattr(self, f.name) for f in fields(self)}
+        return {name: getattr(self, name) for name in self._positions}
 
     def to_pandas(self) -> pandas.DataFrame:
         """The outputs as a pandas DataFrame with one column per output and one row per point (inputs raveled).

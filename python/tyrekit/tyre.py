@@ -4,14 +4,15 @@ evaluation."""
 from __future__ import annotations
 
 import os
-from typing import Any, Iterator, Mapping, NamedTuple, Optional, Tuple, Union
+from typing import Any, Iterator, Mapping, NamedTuple, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
 
 from tyrekit import _core
-from tyrekit.options import Options, resolve
-from tyrekit.result import SteadyState
+from tyrekit._arrays import flat
+from tyrekit.options import DEFAULT, Options, resolve
+from tyrekit.result import SteadyState, output_names
 
 PathLike = Union[str, "os.PathLike[str]"]
 ArrayLike = npt.ArrayLike
@@ -226,6 +227,7 @@ class Tyre:
         p: Optional[ArrayLike] = None,
         *,
         omega: Optional[ArrayLike] = None,
+        outputs: Optional[Sequence[str]] = None,
         options: Optional[Options] = None,
         **changes: Any,
     ) -> SteadyState:
@@ -254,6 +256,9 @@ class Tyre:
             Inflation pressure [Pa]; default the file's INFLPRES.
         omega : array_like, optional
             Wheel spin rate [rad/s]; default estimated from the rolling speed V_x + kappa |V_x| = R_e omega.
+        outputs : sequence of str, optional
+            Names of :data:`tyrekit.OUTPUT_NAMES` to compute (default all): only what they need is worked out
+            (docs/outputs.md#selection), and the result has only those.
         options : Options, optional
             How to evaluate (variant, input forms, limits, turn slip, formulation, ply-steer and conicity,
             threads); default ``Options()``: MF-Tyre forms, limits on.
@@ -264,31 +269,33 @@ class Tyre:
         Returns
         -------
         SteadyState
-            One array per output (``.fx``, ``.fy``, ``.mz``, ..., ``.kxk``).
+            One array per output computed (``.fx``, ``.fy``, ``.mz``, ..., ``.kxk``).
 
         Raises
         ------
         ValueError
-            For an option value the core does not accept (the message lists the valid ones), inputs that do not
-            broadcast, or parameters the equations cannot use (e.g. FNOMIN <= 0).
+            For an option value the core does not accept (the message lists the valid ones), an unknown output
+            name (the message lists the outputs), inputs that do not broadcast, or parameters the equations
+            cannot use (e.g. FNOMIN <= 0).
         TypeError
             For a keyword that is neither an input nor a field of :class:`Options`.
         """
-        chosen = resolve(options, changes)
+        chosen = DEFAULT if options is None and not changes else resolve(options, changes)
+        names = _core.OUTPUT_NAMES if outputs is None else output_names(outputs)
+        picked = None if outputs is None else names
+        # one point of plain numbers: evaluated without arrays, with the model of the last call
+        point = self._core.evaluate_point(fz, kappa, alpha, gamma, phit, vx, p, omega, chosen, picked)
+        if point is not None:
+            return SteadyState(point, names)
         params = self.params
         vx = params["LONGVL"] if vx is None else vx
         p = params["INFLPRES"] if p is None else p
-        given = [fz, kappa, alpha, gamma, phit, vx, p] + ([] if omega is None else [omega])
-        if all(isinstance(a, (int, float)) for a in given):
-            row = np.array(given, dtype=np.float64)  # one point: no broadcasting to do
-            shape: Tuple[int, ...] = ()
-            flat = [row[i : i + 1] for i in range(len(given))]
-        else:
-            arrays = np.broadcast_arrays(*(np.asarray(a, dtype=np.float64) for a in given))
-            shape = arrays[0].shape
-            flat = [np.ascontiguousarray(a.ravel(), dtype=np.float64) for a in arrays]
-        table = self.evaluate_table(*flat[:7], omega=flat[7] if omega is not None else None, options=chosen)
-        return SteadyState.from_table(table, shape)
+        shape, columns = flat(fz, kappa, alpha, gamma, phit, vx, p, *(() if omega is None else (omega,)))
+        fz_, kappa_, alpha_, gamma_, phit_, vx_, p_, *omega_ = columns
+        rows = self._core.evaluate(
+            fz_, kappa_, alpha_, gamma_, phit_, vx_, p_, omega_[0] if omega_ else None, chosen, picked
+        )
+        return SteadyState(rows.reshape((len(names),) + shape), names)
 
     def evaluate_table(
         self,
@@ -302,8 +309,9 @@ class Tyre:
         *,
         omega: Optional[Array] = None,
         options: Optional[Options] = None,
+        outputs: Optional[Sequence[str]] = None,
     ) -> Array:
-        """The outputs of N points given as columns, as one (N, 29) table: the fast path under
+        """The outputs of N points given as columns, as one (N, k) table: the fast path under
         :meth:`steady_state`, for callers that hold their inputs as columns already (the command line's
         ``eval``, the fitter, :func:`tyrekit.mfeval`).
 
@@ -315,21 +323,26 @@ class Tyre:
             Wheel spin rate [rad/s] of every point, contiguous 1-D float64; default estimated.
         options : Options, optional
             How to evaluate; default ``Options()``.
+        outputs : sequence of str, optional
+            Names of :data:`tyrekit.OUTPUT_NAMES` to compute, in the order of the columns wanted (default all, in
+            that order); only what they need is worked out (docs/outputs.md#selection).
 
         Returns
         -------
         numpy.ndarray
-            (N, 29) float64 outputs, columns in :data:`tyrekit.OUTPUT_NAMES` order.
+            (N, k) float64 outputs, one column per output: the transpose of the core's C-contiguous (k, N)
+            result, so that each column is contiguous.
 
         Raises
         ------
         ValueError
-            For arrays that are not contiguous float64 or not all of N points, or parameters the equations
-            cannot use.
+            For arrays that are not contiguous float64 or not all of N points, an unknown output name (the
+            message lists the outputs), or parameters the equations cannot use.
         """
-        return self._core.evaluate(
-            fz, kappa, alpha, gamma, phit, vx, p, omega, options if options is not None else Options()
-        )
+        names = None if outputs is None else list(output_names(outputs))
+        rows = self._core.evaluate(fz, kappa, alpha, gamma, phit, vx, p, omega, resolve(options, {}), names)
+        table: Array = rows.T
+        return table
 
     def straight_running(
         self, fz: Optional[float] = None, p: Optional[float] = None, vx: Optional[float] = None

@@ -4,16 +4,17 @@
 //! place ([`tir_error`], [`eval_error`]), a `tyrekit.Options` is turned into core [`Options`] in one place
 //! ([`parse_options`]), and nothing here panics across the boundary.
 
-use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray2, PyReadonlyArray1};
+use numpy::ndarray::{Array2, Array3};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::{PyKeyError, PyOSError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyTuple};
+use pyo3::types::{PyDict, PyFloat, PyInt, PyTuple};
 use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex, PoisonError};
 use tyrekit_core::mf::ply_conicity::{straight_ahead, Corner, StraightRunning};
 use tyrekit_core::mf::{
-    evaluate_batch_parallel, BatchInput, CamberInput, EvalError, Formulation, Model, Options,
-    PlyConicity, SlipAngleInput, N_OUTPUTS, OUTPUT_NAMES, OUTPUT_UNITS,
+    evaluate_columns, evaluate_variants, BatchInput, CamberInput, EvalError, Formulation, Input,
+    Model, Options, Outputs, PlyConicity, SlipAngleInput, N_OUTPUTS, OUTPUT_NAMES, OUTPUT_UNITS,
 };
 use tyrekit_core::params::PARAMS;
 use tyrekit_core::tir::{parse_tir, parse_tir_bytes, write_tir, TirError as CoreTirError};
@@ -63,9 +64,9 @@ fn tir_error(py: Python<'_>, e: &CoreTirError) -> PyErr {
 /// The Python exception for a core evaluation error: ValueError naming the parameters or the input.
 fn eval_error(e: &EvalError) -> PyErr {
     match e {
-        EvalError::InvalidParameters(_) | EvalError::LengthMismatch { .. } => {
-            PyValueError::new_err(e.to_string())
-        }
+        EvalError::InvalidParameters(_)
+        | EvalError::UnknownOutput { .. }
+        | EvalError::LengthMismatch { .. } => PyValueError::new_err(e.to_string()),
     }
 }
 
@@ -169,6 +170,58 @@ fn contiguous<'a>(name: &str, a: &'a PyReadonlyArray1<'_, f64>) -> PyResult<&'a 
     })
 }
 
+/// The positions in OUTPUT_NAMES of the outputs named (default all, in order); ValueError naming an unknown one
+/// and listing the valid ones.
+fn output_positions(outputs: Option<Vec<String>>) -> PyResult<Vec<usize>> {
+    match outputs {
+        None => Ok((0..N_OUTPUTS).collect()),
+        Some(names) => names
+            .iter()
+            .map(|name| Outputs::index_of(name).map_err(|e| PyValueError::new_err(e.to_string())))
+            .collect(),
+    }
+}
+
+/// The input columns of a batch, borrowed from the arrays; ValueError if one is not contiguous.
+struct Columns<'py> {
+    fz: PyReadonlyArray1<'py, f64>,
+    kappa: PyReadonlyArray1<'py, f64>,
+    alpha: PyReadonlyArray1<'py, f64>,
+    gamma: PyReadonlyArray1<'py, f64>,
+    phit: PyReadonlyArray1<'py, f64>,
+    vx: PyReadonlyArray1<'py, f64>,
+    p: PyReadonlyArray1<'py, f64>,
+    omega: Option<PyReadonlyArray1<'py, f64>>,
+}
+
+impl Columns<'_> {
+    fn batch(&self) -> PyResult<BatchInput<'_>> {
+        Ok(BatchInput {
+            fz: contiguous("fz", &self.fz)?,
+            kappa: contiguous("kappa", &self.kappa)?,
+            alpha: contiguous("alpha", &self.alpha)?,
+            gamma: contiguous("gamma", &self.gamma)?,
+            phit: contiguous("phit", &self.phit)?,
+            vx: contiguous("vx", &self.vx)?,
+            p: contiguous("p", &self.p)?,
+            omega: match &self.omega {
+                Some(w) => Some(contiguous("omega", w)?),
+                None => None,
+            },
+        })
+    }
+}
+
+/// The threads of a batch of `n` points: the option's, or all cores for a large batch.
+fn threads_for(threads: Option<usize>, n: usize) -> usize {
+    threads.unwrap_or_else(|| match n / POINTS_PER_THREAD {
+        0 | 1 => 1, // asking the system for its cores costs more than a small batch
+        most => std::thread::available_parallelism()
+            .map_or(1, |c| c.get())
+            .min(most),
+    })
+}
+
 /// Levenshtein distance, for suggesting parameter names.
 fn edit_distance(a: &str, b: &str) -> usize {
     let b: Vec<char> = b.chars().collect();
@@ -238,11 +291,61 @@ fn unit_name(unit: UnitKind) -> &'static str {
     }
 }
 
+/// The model last built for a tyre: the `tyrekit.Options` object it was built with, those options, the threads
+/// they ask for.
+struct Cached {
+    fields: Py<PyAny>,
+    options: Options,
+    threads: Option<usize>,
+    model: Arc<Model>,
+}
+
 /// A loaded tyre property file (use `tyrekit.Tyre`, which wraps this).
 #[pyclass(name = "Tyre", module = "tyrekit._core")]
-#[derive(Clone)]
 struct PyTyre {
     inner: Tyre,
+    /// The model of the last evaluation, reused while the options and the parameters stay the same.
+    model: Mutex<Option<Cached>>,
+}
+
+impl From<Tyre> for PyTyre {
+    fn from(inner: Tyre) -> PyTyre {
+        PyTyre {
+            inner,
+            model: Mutex::new(None),
+        }
+    }
+}
+
+impl PyTyre {
+    /// The model for the `tyrekit.Options` `fields` and the threads they ask for: the last one built when these
+    /// are the options it was built with (the same object, or equal options), else a new one. The lock is never
+    /// held while Python runs.
+    fn model_for(&self, fields: &Bound<'_, PyAny>) -> PyResult<(Arc<Model>, Option<usize>)> {
+        let last = |hit: &dyn Fn(&Cached) -> bool| {
+            let cache = self.model.lock().unwrap_or_else(PoisonError::into_inner);
+            cache
+                .as_ref()
+                .filter(|c| hit(c))
+                .map(|c| (Arc::clone(&c.model), c.threads))
+        };
+        if let Some(found) = last(&|c| c.fields.is(fields)) {
+            return Ok(found);
+        }
+        let read: OptionFields = fields.extract()?;
+        let options = options_for(&self.inner, &read)?;
+        if let Some(found) = last(&|c| c.options == options && c.threads == read.threads) {
+            return Ok(found);
+        }
+        let model = Arc::new(model_of(&self.inner, options)?);
+        *self.model.lock().unwrap_or_else(PoisonError::into_inner) = Some(Cached {
+            fields: fields.clone().unbind(),
+            options,
+            threads: read.threads,
+            model: Arc::clone(&model),
+        });
+        Ok((model, read.threads))
+    }
 }
 
 #[pymethods]
@@ -253,7 +356,7 @@ impl PyTyre {
     fn from_path(py: Python<'_>, path: PathBuf) -> PyResult<PyTyre> {
         let bytes = std::fs::read(&path).map_err(|e| io_error(&path, &e))?;
         parse_tir_bytes(&bytes, &path.display().to_string())
-            .map(|inner| PyTyre { inner })
+            .map(PyTyre::from)
             .map_err(|e| tir_error(py, &e))
     }
 
@@ -262,16 +365,14 @@ impl PyTyre {
     #[pyo3(signature = (text, source = "<string>"))]
     fn from_text(py: Python<'_>, text: &str, source: &str) -> PyResult<PyTyre> {
         parse_tir(text, source)
-            .map(|inner| PyTyre { inner })
+            .map(PyTyre::from)
             .map_err(|e| tir_error(py, &e))
     }
 
     /// A tyre with every parameter at its table default.
     #[staticmethod]
     fn defaults() -> PyTyre {
-        PyTyre {
-            inner: Tyre::from_params(Default::default()),
-        }
+        PyTyre::from(Tyre::from_params(Default::default()))
     }
 
     /// The value of parameter `name` (case-insensitive) in SI units; KeyError if unknown.
@@ -284,6 +385,7 @@ impl PyTyre {
 
     /// Set parameter `name` (case-insensitive) in SI units; KeyError if unknown.
     fn set(&mut self, name: &str, value: f64) -> PyResult<()> {
+        *self.model.get_mut().unwrap_or_else(PoisonError::into_inner) = None;
         if self.inner.params.set(name, value) {
             Ok(())
         } else {
@@ -333,12 +435,13 @@ impl PyTyre {
     }
 
     /// Evaluate the steady-state model at N points given as contiguous float64 1-D arrays of equal length
-    /// (SI units, ISO-W axes) with `options` (a `tyrekit.Options`); returns an (N, 29) float64 array in
-    /// OUTPUT_NAMES order.
-    #[pyo3(signature = (fz, kappa, alpha, gamma, phit, vx, p, omega, options))]
+    /// (SI units, ISO-W axes) with `options` (a `tyrekit.Options`): the outputs named in `outputs` (default all,
+    /// in OUTPUT_NAMES order), each worked out with only what it needs, as a (k, N) C-contiguous float64 array
+    /// whose row j is output `outputs[j]`.
+    #[pyo3(signature = (fz, kappa, alpha, gamma, phit, vx, p, omega, options, outputs = None))]
     #[allow(
         clippy::too_many_arguments,
-        reason = "one argument per input column of the batch, and the options"
+        reason = "one argument per input column of the batch, the options and the outputs"
     )]
     fn evaluate<'py>(
         &self,
@@ -351,40 +454,193 @@ impl PyTyre {
         vx: PyReadonlyArray1<'py, f64>,
         p: PyReadonlyArray1<'py, f64>,
         omega: Option<PyReadonlyArray1<'py, f64>>,
-        options: OptionFields,
+        options: &Bound<'py, PyAny>,
+        outputs: Option<Vec<String>>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let model = model_of(&self.inner, options_for(&self.inner, &options)?)?;
-        let omega_slice = match &omega {
-            Some(w) => Some(contiguous("omega", w)?),
-            None => None,
+        let columns = output_positions(outputs)?;
+        let (model, threads) = self.model_for(options)?;
+        let arrays = Columns {
+            fz,
+            kappa,
+            alpha,
+            gamma,
+            phit,
+            vx,
+            p,
+            omega,
         };
-        let batch = BatchInput {
-            fz: contiguous("fz", &fz)?,
-            kappa: contiguous("kappa", &kappa)?,
-            alpha: contiguous("alpha", &alpha)?,
-            gamma: contiguous("gamma", &gamma)?,
-            phit: contiguous("phit", &phit)?,
-            vx: contiguous("vx", &vx)?,
-            p: contiguous("p", &p)?,
-            omega: omega_slice,
-        };
+        let batch = arrays.batch()?;
         let n = batch.fz.len();
-        let threads = options
-            .threads
-            .unwrap_or_else(|| match n / POINTS_PER_THREAD {
-                0 | 1 => 1, // asking the system for its cores costs more than a small batch
-                most => std::thread::available_parallelism()
-                    .map_or(1, |c| c.get())
-                    .min(most),
-            });
-        let rows = py
+        let threads = threads_for(threads, n);
+        let values = py
             .detach(|| {
-                let mut rows = vec![[0.0; N_OUTPUTS]; n];
-                evaluate_batch_parallel(&model, &batch, &mut rows, threads).map(|()| rows)
+                let mut values = vec![0.0; columns.len() * n];
+                evaluate_columns(&model, &batch, &columns, &mut values, threads).map(|()| values)
             })
             .map_err(|e| eval_error(&e))?;
-        let flat: Vec<f64> = rows.into_flattened();
-        let table = Array2::from_shape_vec((n, N_OUTPUTS), flat)
+        let table = Array2::from_shape_vec((columns.len(), n), values)
+            .map_err(|e| PyValueError::new_err(format!("output shape: {e}")))?;
+        Ok(table.into_pyarray(py))
+    }
+
+    /// One point of plain numbers (Python floats or ints), without arrays: the outputs named in `outputs`
+    /// (default all, in OUTPUT_NAMES order) as a (k,) float64 array; `vx`, `p` default (None) to the file's
+    /// LONGVL and INFLPRES, `omega` to the estimate. None when an input is not a plain number (an array, a numpy
+    /// scalar, ...), for the caller to take the way of arrays.
+    #[pyo3(signature = (fz, kappa, alpha, gamma, phit, vx, p, omega, options, outputs = None))]
+    #[allow(
+        clippy::too_many_arguments,
+        reason = "one argument per input of the point, the options and the outputs"
+    )]
+    fn evaluate_point<'py>(
+        &self,
+        py: Python<'py>,
+        fz: &Bound<'py, PyAny>,
+        kappa: &Bound<'py, PyAny>,
+        alpha: &Bound<'py, PyAny>,
+        gamma: &Bound<'py, PyAny>,
+        phit: &Bound<'py, PyAny>,
+        vx: &Bound<'py, PyAny>,
+        p: &Bound<'py, PyAny>,
+        omega: &Bound<'py, PyAny>,
+        options: &Bound<'py, PyAny>,
+        outputs: Option<Vec<String>>,
+    ) -> PyResult<Option<Bound<'py, PyArray1<f64>>>> {
+        let number = |x: &Bound<'py, PyAny>| -> PyResult<Option<f64>> {
+            if x.is_exact_instance_of::<PyFloat>() || x.is_exact_instance_of::<PyInt>() {
+                x.extract().map(Some)
+            } else {
+                Ok(None)
+            }
+        };
+        let or_default = |x: &Bound<'py, PyAny>, default: f64| {
+            if x.is_none() {
+                Ok(Some(default))
+            } else {
+                number(x)
+            }
+        };
+        let params = &self.inner.params;
+        let (
+            Some(fz),
+            Some(kappa),
+            Some(alpha),
+            Some(gamma),
+            Some(phit),
+            Some(vx),
+            Some(p),
+            Some(omega),
+        ) = (
+            number(fz)?,
+            number(kappa)?,
+            number(alpha)?,
+            number(gamma)?,
+            number(phit)?,
+            or_default(vx, params.LONGVL)?,
+            or_default(p, params.INFLPRES)?,
+            if omega.is_none() {
+                Some(None)
+            } else {
+                number(omega)?.map(Some)
+            },
+        )
+        else {
+            return Ok(None);
+        };
+        let (model, _) = self.model_for(options)?;
+        let input = Input {
+            fz,
+            kappa,
+            alpha,
+            gamma,
+            phit,
+            vx,
+            p,
+            omega,
+        };
+        Ok(Some(match outputs {
+            None => PyArray1::from_slice(py, &model.evaluate(&input).to_array()),
+            Some(names) => {
+                let columns = output_positions(Some(names))?;
+                let out = model
+                    .evaluate_outputs(&input, Outputs::from_indices(&columns))
+                    .to_array();
+                let values: Vec<f64> = columns.iter().map(|&c| out[c]).collect();
+                PyArray1::from_slice(py, &values)
+            }
+        }))
+    }
+
+    /// The outputs named in `outputs` (default all) at N points, as `evaluate` gives them, for each of P variants
+    /// of the tyre: variant v has the parameters `names` (case-insensitive) at `values[v]` (a (P, m) float64
+    /// array) and the others as they are. Returns a (P, k, N) float64 array; the variants and their points are
+    /// split over the threads together. KeyError for an unknown parameter name, ValueError for a variant whose
+    /// parameters the equations cannot use.
+    #[pyo3(signature = (names, values, fz, kappa, alpha, gamma, phit, vx, p, omega, options, outputs = None))]
+    #[allow(
+        clippy::too_many_arguments,
+        reason = "the variants, one argument per input column of the batch, the options and the outputs"
+    )]
+    fn evaluate_variants<'py>(
+        &self,
+        py: Python<'py>,
+        names: Vec<String>,
+        values: PyReadonlyArray2<'py, f64>,
+        fz: PyReadonlyArray1<'py, f64>,
+        kappa: PyReadonlyArray1<'py, f64>,
+        alpha: PyReadonlyArray1<'py, f64>,
+        gamma: PyReadonlyArray1<'py, f64>,
+        phit: PyReadonlyArray1<'py, f64>,
+        vx: PyReadonlyArray1<'py, f64>,
+        p: PyReadonlyArray1<'py, f64>,
+        omega: Option<PyReadonlyArray1<'py, f64>>,
+        options: &Bound<'py, PyAny>,
+        outputs: Option<Vec<String>>,
+    ) -> PyResult<Bound<'py, PyArray3<f64>>> {
+        let columns = output_positions(outputs)?;
+        let (model, threads) = self.model_for(options)?;
+        let values = values.as_array();
+        if values.ncols() != names.len() {
+            return Err(PyValueError::new_err(format!(
+                "values has {} columns for {} parameter names",
+                values.ncols(),
+                names.len()
+            )));
+        }
+        let models = values
+            .rows()
+            .into_iter()
+            .map(|row| {
+                let mut params = model.params().clone();
+                for (name, &value) in names.iter().zip(row) {
+                    if !params.set(name, value) {
+                        return Err(unknown_parameter(name));
+                    }
+                }
+                Model::new(params, *model.options()).map_err(|e| eval_error(&e))
+            })
+            .collect::<PyResult<Vec<Model>>>()?;
+        let arrays = Columns {
+            fz,
+            kappa,
+            alpha,
+            gamma,
+            phit,
+            vx,
+            p,
+            omega,
+        };
+        let batch = arrays.batch()?;
+        let n = batch.fz.len();
+        let threads = threads_for(threads, n * models.len());
+        let shape = (models.len(), columns.len(), n);
+        let out = py
+            .detach(|| {
+                let mut out = vec![0.0; shape.0 * shape.1 * shape.2];
+                evaluate_variants(&models, &batch, &columns, &mut out, threads).map(|()| out)
+            })
+            .map_err(|e| eval_error(&e))?;
+        let table = Array3::from_shape_vec(shape, out)
             .map_err(|e| PyValueError::new_err(format!("output shape: {e}")))?;
         Ok(table.into_pyarray(py))
     }
@@ -477,6 +733,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("TirError", py.get_type::<TirError>())?;
     m.add("OUTPUT_NAMES", PyTuple::new(py, OUTPUT_NAMES)?)?;
     m.add("OUTPUT_UNITS", PyTuple::new(py, OUTPUT_UNITS)?)?;
+    let forces = (0..N_OUTPUTS)
+        .filter(|&i| Outputs::FORCES.contains(Outputs::at(i)))
+        .map(|i| OUTPUT_NAMES[i])
+        .collect::<Vec<_>>();
+    m.add("FORCES", PyTuple::new(py, forces)?)?;
     m.add("VARIANTS", PyTuple::new(py, VARIANTS)?)?;
     m.add("SLIP_ANGLE_INPUTS", PyTuple::new(py, SLIP_ANGLE_INPUTS)?)?;
     m.add("CAMBER_INPUTS", PyTuple::new(py, CAMBER_INPUTS)?)?;

@@ -10,11 +10,12 @@ import numpy as np
 import numpy.typing as npt
 
 from tyrekit import _core
-from tyrekit.cli.common import PROG, Commands
+from tyrekit.cli.common import PROG, Commands, UserError
 from tyrekit.cli.options import add_option_flags, options_of
 from tyrekit.io.points import INPUTS, read_points
 from tyrekit.io.tir import read_tir
 from tyrekit.io.units import CHANNELS
+from tyrekit.result import output_names
 from tyrekit.tyre import Tyre
 
 CHUNK_ROWS = 200_000
@@ -25,11 +26,12 @@ input CSV: a header line naming the columns, then one point per line. Columns (a
   {", ".join(f"{name} [{CHANNELS[name][0]}]" for name in INPUTS)}; fz is required.
   Missing columns default to kappa = alpha = gamma = phit = 0, vx = LONGVL, p = INFLPRES of the file,
   omega estimated from the rolling speed vx + kappa abs(vx) = Re omega.
-output CSV: the input columns, renamed NAME_in, then the 29 outputs (fx fy fz mx my mz kappa ... kya kxk),
-  ISO-W axes, SI units, floats written in full precision.
+output CSV: the input columns, renamed NAME_in, then the 29 outputs (fx fy fz mx my mz kappa ... kya kxk), or
+  those of --outputs in its order, ISO-W axes, SI units, floats written in full precision.
 
 example:
   tyrekit eval examples/MagicFormula61_Parameters.tir --input examples/points.csv --output out.csv
+  tyrekit eval examples/MagicFormula61_Parameters.tir -i examples/points.csv -o forces.csv --outputs fx,fy,mz
 """
 
 
@@ -52,6 +54,12 @@ def add_parser(commands: Commands) -> None:
     ev.add_argument("--input", "-i", required=True, metavar="CSV", help="points to evaluate (see below)")
     ev.add_argument("--output", "-o", required=True, metavar="CSV", help="where to write the results")
     ev.add_argument("--degrees", action="store_true", help="alpha and gamma columns are in degrees")
+    ev.add_argument(
+        "--outputs",
+        metavar="NAMES",
+        help="comma-separated outputs to compute and write, in this order (default all 29); only what they need "
+        "is worked out (docs/outputs.md#selection)",
+    )
     add_option_flags(ev)
     ev.set_defaults(run=run)
 
@@ -68,14 +76,23 @@ def run(args: argparse.Namespace) -> int:
     -------
     int
         The exit status, 0.
+
+    Raises
+    ------
+    UserError
+        For an unknown output name in ``--outputs``.
     """
     options = options_of(args)
+    try:
+        names = _core.OUTPUT_NAMES if args.outputs is None else output_names(args.outputs.split(","))
+    except ValueError as e:
+        raise UserError(f"--outputs: {e}") from e
     points = read_points(args.input)
-    names, table = list(points.header), points.values
+    header, table = list(points.header), points.values
     tyre = read_tir(args.tir)
-    columns = _inputs_of(tyre, names, table, degrees=args.degrees)
+    columns = _inputs_of(tyre, header, table, degrees=args.degrees)
     n = table.shape[0]
-    outputs = np.empty((n, len(_core.OUTPUT_NAMES)))
+    outputs = np.empty((n, len(names)))
     progress = sys.stderr.isatty() and n > CHUNK_ROWS
     for start in range(0, n, CHUNK_ROWS):
         part = slice(start, min(start + CHUNK_ROWS, n))
@@ -90,11 +107,12 @@ def run(args: argparse.Namespace) -> int:
             chunk["p"],
             omega=chunk.get("omega"),
             options=options,
+            outputs=names,
         )
         if progress:
             print(f"\r{PROG}: evaluated {part.stop}/{n} points", end="", file=sys.stderr, flush=True)
     with open(args.output, "w", newline="") as f:
-        f.write(",".join([f"{name}_in" for name in names] + list(_core.OUTPUT_NAMES)) + "\n")
+        f.write(",".join([f"{name}_in" for name in header] + list(names)) + "\n")
         for start in range(0, n, CHUNK_ROWS):
             part = slice(start, min(start + CHUNK_ROWS, n))
             write_rows(f, table[part], outputs[part])
@@ -133,6 +151,6 @@ def write_rows(f: TextIO, inputs: npt.NDArray[np.float64], outputs: npt.NDArray[
     inputs : numpy.ndarray
         (N, inputs) values as read.
     outputs : numpy.ndarray
-        (N, 29) outputs.
+        (N, k) outputs.
     """
     f.writelines(",".join(map(repr, given + result)) + "\n" for given, result in zip(inputs.tolist(), outputs.tolist()))

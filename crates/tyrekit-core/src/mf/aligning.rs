@@ -19,6 +19,15 @@ pub(crate) struct Aligning {
     pub mzr: f64,
 }
 
+impl Aligning {
+    /// Not worked out: the outputs asked for do not need it (docs/outputs.md#selection).
+    pub const NAN: Aligning = Aligning {
+        mz: f64::NAN,
+        t: f64::NAN,
+        mzr: f64::NAN,
+    };
+}
+
 /// The slip and force quantities the aligning torque is built from.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Forces<'a> {

@@ -1,13 +1,15 @@
 //! One operating point to [`Output`], and the batch loop over slices.
 
-use super::aligning::{self, Forces};
-use super::inputs::{is_operating_point, prepare};
+use super::aligning::{self, Aligning, Forces};
+use super::inputs::{is_operating_point, prepare, Point};
+use super::lateral::PureLateral;
+use super::longitudinal::PureLongitudinal;
 use super::ply_conicity::Effective;
 use super::turn_slip::Zeta;
 use super::variant::{Forms, Options, PlyConicity};
 use super::{
     carcass, contact_patch, lateral, longitudinal, overturning, rolling, rolling_radius, turn_slip,
-    vertical, vertical_62, Input, Output, N_OUTPUTS,
+    vertical, vertical_62, Input, Output, Outputs, N_OUTPUTS,
 };
 use crate::params::{Params, PARAMS};
 use std::sync::{Mutex, PoisonError};
@@ -17,6 +19,8 @@ use std::sync::{Mutex, PoisonError};
 pub enum EvalError {
     /// Parameter values the equations cannot use (docs/inputs-and-limits.md#parameters), every one found.
     InvalidParameters(Vec<InvalidParameter>),
+    /// An output position past the end of [`super::OUTPUT_NAMES`].
+    UnknownOutput { index: usize },
     /// Batch slices of different lengths.
     LengthMismatch {
         expected: usize,
@@ -54,6 +58,9 @@ impl std::fmt::Display for EvalError {
                     write!(f, "{separator}{b}")?;
                 }
                 Ok(())
+            }
+            EvalError::UnknownOutput { index } => {
+                write!(f, "no output at position {index}: there are {N_OUTPUTS}")
             }
             EvalError::LengthMismatch {
                 expected,
@@ -118,81 +125,103 @@ impl Model {
         &self.opts
     }
 
-    /// Evaluate one operating point.
+    /// Evaluate one operating point: every output ([`Model::evaluate_outputs`] of [`Outputs::ALL`]).
     ///
     /// Every input must be a finite number: a NaN or infinite input makes every output of that point NaN (and
     /// only of that point in a batch). A negative load is lift-off (treated as 0: forces and moments vanish);
     /// V_x = 0 and huge slips give finite outputs (with limit checks, slips are clipped to the file's ranges).
     pub fn evaluate(&self, input: &Input) -> Output {
+        self.evaluate_outputs(input, Outputs::ALL)
+    }
+
+    /// Evaluate the outputs in `outputs` of one operating point, working out only what they need
+    /// (docs/outputs.md#selection); the others are NaN. Each output asked for is, to the bit, that of
+    /// [`Model::evaluate`].
+    pub fn evaluate_outputs(&self, input: &Input, outputs: Outputs) -> Output {
+        let mut out = self.work_out(input, &Needs::of(self, outputs));
+        if outputs != Outputs::ALL {
+            out.keep(outputs);
+        }
+        out
+    }
+
+    /// The outputs of one point as far as `need` asks: what it does not need is NaN, what it needs (the
+    /// outputs asked for and those they are built from) is worked out.
+    fn work_out(&self, input: &Input, need: &Needs) -> Output {
         if !is_operating_point(input) {
             return Output::nan();
         }
         let pt = prepare(self, input);
         let cz0 = vertical::pressure_stiffness(self, &pt);
-        let (omega, re) = rolling_radius::rolling_radius(self, &pt, cz0, input.omega);
-        let mut z = if self.opts.turn_slip {
+        let (omega, re) = if need.omega {
+            rolling_radius::rolling_radius(self, &pt, cz0, input.omega)
+        } else {
+            (f64::NAN, f64::NAN)
+        };
+        let mut z = if self.opts.turn_slip && (need.long || need.lat) {
             turn_slip::spin(self, &pt, omega)
         } else {
             Zeta::NONE
         };
-        let long = longitudinal::pure(self, &pt, &z);
-        let lat = lateral::pure(self, &pt, false, &z);
-        let fx = longitudinal::g_x_alpha(self, &pt) * long.fx0; // (4.E50)
-        let gyk = lateral::g_y_kappa(self, &pt, pt.gamma_s);
-        let fy = gyk * lat.fy0 + lateral::s_vy_kappa(self, &pt, lat.muy, &z); // (4.E58)
-        let fy_prime = if self.forms.mz_52 {
-            // MF 5.2: F_y less its kappa-induced part, that part with mu_y at zero camber and no spin
-            // (docs/outputs.md#mf52)
-            let flat = if pt.gamma_s == 0.0 && pt.gamma_shift == 0.0 {
-                lat
-            } else {
-                lateral::pure(self, &pt, true, &z)
-            };
-            fy - lateral::s_vy_kappa(self, &pt, flat.muy, &Zeta::NONE)
-        } else if self.forms.book_fy_prime {
-            // (4.E74): G_y_kappa and F_y0 with gamma = phi_t = 0, where every zeta is 1
-            let flat = if pt.gamma_s == 0.0 && pt.gamma_shift == 0.0 && !self.opts.turn_slip {
-                lat
-            } else {
-                lateral::pure(self, &pt, true, &Zeta::NONE)
-            };
-            lateral::g_y_kappa(self, &pt, 0.0) * flat.fy0
+        let long = if need.long {
+            longitudinal::pure(self, &pt, &z)
         } else {
-            // MF-Tyre: G_y_kappa at the actual camber, F_y0 at gamma* = 0 with the spin factors kept
-            // (docs/mf-tyre-forms.md#fy-prime)
-            let flat = if pt.gamma_s == 0.0 && pt.gamma_shift == 0.0 {
-                lat
-            } else {
-                lateral::pure(self, &pt, true, &z)
-            };
-            gyk * flat.fy0
+            PureLongitudinal::NAN
         };
-        if self.opts.turn_slip {
-            turn_slip::spin_moment(self, &pt, &mut z, lat.muy, gyk);
-        }
-        let torque = aligning::combined(
-            self,
-            &pt,
-            &z,
-            &Forces {
-                fy0: &lat,
-                fy_prime,
-                kxk: long.kxk,
-                fx,
-                fy,
-            },
-        );
-        let mx = overturning::mx(self, &pt, fy);
-        let my = rolling::my(self, &pt, fx);
-
-        let (rho, rl, cz) = if self.forms.vertical_62 {
+        let lat = if need.lat {
+            lateral::pure(self, &pt, false, &z)
+        } else {
+            PureLateral::NAN
+        };
+        let fx = if need.fx {
+            longitudinal::g_x_alpha(self, &pt) * long.fx0 // (4.E50)
+        } else {
+            f64::NAN
+        };
+        let (gyk, fy) = if need.fy {
+            let gyk = lateral::g_y_kappa(self, &pt, pt.gamma_s);
+            let fy = gyk * lat.fy0 + lateral::s_vy_kappa(self, &pt, lat.muy, &z); // (4.E58)
+            (gyk, fy)
+        } else {
+            (f64::NAN, f64::NAN)
+        };
+        let torque = if need.torque {
+            self.aligning_torque(&pt, &mut z, &long, &lat, gyk, fx, fy)
+        } else {
+            Aligning::NAN
+        };
+        let mx = if need.asked.contains(Outputs::MX) {
+            overturning::mx(self, &pt, fy)
+        } else {
+            f64::NAN
+        };
+        let my = if need.asked.contains(Outputs::MY) {
+            rolling::my(self, &pt, fx)
+        } else {
+            f64::NAN
+        };
+        let (rho, rl, cz) = if !need.vertical {
+            (f64::NAN, f64::NAN, f64::NAN)
+        } else if self.forms.vertical_62 {
             vertical_62::loaded_radius(self, &pt, omega, fx, fy)
         } else {
             vertical::deflection(self, &pt, omega, fx, fy)
         };
-        let (two_a, two_b) = contact_patch::contact_patch(self, &pt, cz0);
-        let (cx, cy) = carcass::stiffness(self, &pt);
-        let (sigmax, sigmay) = carcass::relaxation_lengths(self, &pt, long.kxk, lat.kya, cx, cy);
+        let (two_a, two_b) = if need.asked.intersects(Outputs::TWO_A | Outputs::TWO_B) {
+            contact_patch::contact_patch(self, &pt, cz0)
+        } else {
+            (f64::NAN, f64::NAN)
+        };
+        let (cx, cy) = if need.carcass {
+            carcass::stiffness(self, &pt)
+        } else {
+            (f64::NAN, f64::NAN)
+        };
+        let (sigmax, sigmay) = if need.asked.intersects(Outputs::SIGMAX | Outputs::SIGMAY) {
+            carcass::relaxation_lengths(self, &pt, long.kxk, lat.kya, cx, cy)
+        } else {
+            (f64::NAN, f64::NAN)
+        };
         let muy = if self.opts.limits {
             lat.muy.abs()
         } else {
@@ -228,6 +257,115 @@ impl Model {
             sigmax,
             sigmay,
             kxk: long.kxk,
+        }
+    }
+
+    /// M_z with t and M_zr (4.E71)-(4.E78) from the pure-slip results, G_y_kappa and the combined forces; with
+    /// turn slip it first sets zeta_7, zeta_8 in `z`.
+    #[allow(
+        clippy::too_many_arguments,
+        reason = "the quantities of the force chain the torque is built from"
+    )]
+    fn aligning_torque(
+        &self,
+        pt: &Point,
+        z: &mut Zeta,
+        long: &PureLongitudinal,
+        lat: &PureLateral,
+        gyk: f64,
+        fx: f64,
+        fy: f64,
+    ) -> Aligning {
+        let fy_prime = if self.forms.mz_52 {
+            // MF 5.2: F_y less its kappa-induced part, that part with mu_y at zero camber and no spin
+            // (docs/outputs.md#mf52)
+            let flat = if pt.gamma_s == 0.0 && pt.gamma_shift == 0.0 {
+                *lat
+            } else {
+                lateral::pure(self, pt, true, z)
+            };
+            fy - lateral::s_vy_kappa(self, pt, flat.muy, &Zeta::NONE)
+        } else if self.forms.book_fy_prime {
+            // (4.E74): G_y_kappa and F_y0 with gamma = phi_t = 0, where every zeta is 1
+            let flat = if pt.gamma_s == 0.0 && pt.gamma_shift == 0.0 && !self.opts.turn_slip {
+                *lat
+            } else {
+                lateral::pure(self, pt, true, &Zeta::NONE)
+            };
+            lateral::g_y_kappa(self, pt, 0.0) * flat.fy0
+        } else {
+            // MF-Tyre: G_y_kappa at the actual camber, F_y0 at gamma* = 0 with the spin factors kept
+            // (docs/mf-tyre-forms.md#fy-prime)
+            let flat = if pt.gamma_s == 0.0 && pt.gamma_shift == 0.0 {
+                *lat
+            } else {
+                lateral::pure(self, pt, true, z)
+            };
+            gyk * flat.fy0
+        };
+        if self.opts.turn_slip {
+            turn_slip::spin_moment(self, pt, z, lat.muy, gyk);
+        }
+        aligning::combined(
+            self,
+            pt,
+            z,
+            &Forces {
+                fy0: lat,
+                fy_prime,
+                kxk: long.kxk,
+                fx,
+                fy,
+            },
+        )
+    }
+}
+
+/// What a selection of outputs needs worked out: the dependency graph of docs/outputs.md#selection.
+#[derive(Debug, Clone, Copy)]
+struct Needs {
+    /// The outputs asked for.
+    asked: Outputs,
+    /// Wheel speed and effective rolling radius.
+    omega: bool,
+    /// Pure longitudinal slip: F_x0, mu_x, K_x_kappa.
+    long: bool,
+    /// Pure side slip: F_y0, mu_y, K_y_alpha.
+    lat: bool,
+    /// Combined-slip F_x and F_y.
+    fx: bool,
+    fy: bool,
+    /// M_z, t and M_zr.
+    torque: bool,
+    /// Deflection, loaded radius and vertical stiffness.
+    vertical: bool,
+    /// Carcass stiffnesses.
+    carcass: bool,
+}
+
+impl Needs {
+    fn of(m: &Model, asked: Outputs) -> Needs {
+        let torque = asked.intersects(Outputs::MZ | Outputs::T | Outputs::MZR);
+        let vertical = asked.intersects(Outputs::RHO | Outputs::RL | Outputs::CZ);
+        // MF 6.x relaxation lengths from the slip and carcass stiffnesses, MF 5.2's from the load alone
+        let slip_relaxation =
+            asked.intersects(Outputs::SIGMAX | Outputs::SIGMAY) && !m.forms.geometry_52;
+        let fx = asked.intersects(Outputs::FX | Outputs::MY) || torque || vertical;
+        let fy = asked.intersects(Outputs::FY | Outputs::MX) || torque || vertical;
+        let long = fx || asked.intersects(Outputs::MUX | Outputs::KXK) || slip_relaxation;
+        let lat = fy || asked.intersects(Outputs::MUY | Outputs::KYA) || slip_relaxation;
+        Needs {
+            asked,
+            omega: asked.intersects(Outputs::RE | Outputs::OMEGA)
+                || vertical
+                || (m.opts.turn_slip && (long || lat)),
+            long,
+            lat,
+            fx,
+            fy,
+            torque,
+            vertical,
+            carcass: asked.intersects(Outputs::CX | Outputs::CY) || slip_relaxation,
         }
     }
 }
@@ -332,28 +470,118 @@ pub fn evaluate_batch_parallel(
     }
     inputs.check(out.len())?;
     let chunk = out.len().div_ceil(threads).max(1);
-    let helpers = out.len().div_ceil(chunk).saturating_sub(1);
-    let chunks = Mutex::new(out.chunks_mut(chunk).enumerate());
-    let work = || loop {
-        // No evaluation runs under the lock, so it is never poisoned; take it back if it were.
-        let next = chunks.lock().unwrap_or_else(PoisonError::into_inner).next();
-        let Some((k, rows)) = next else { break };
+    in_parallel(out.chunks_mut(chunk).enumerate(), threads, |(k, rows)| {
         for (j, row) in rows.iter_mut().enumerate() {
             *row = model.evaluate(&inputs.point(k * chunk + j)).to_array();
         }
+    });
+    Ok(())
+}
+
+/// Evaluate the outputs `columns` (positions in [`super::OUTPUT_NAMES`], in the order wanted) of every point of
+/// `inputs` into the column-major (k, N) buffer `out`: `out[j * N + i]` is output `columns[j]` of point `i`.
+/// Works out only what those outputs need (docs/outputs.md#selection); each value is, to the bit, that of
+/// [`Model::evaluate`]. Threads as [`evaluate_batch_parallel`], the answers independent of the split.
+pub fn evaluate_columns(
+    model: &Model,
+    inputs: &BatchInput,
+    columns: &[usize],
+    out: &mut [f64],
+    threads: usize,
+) -> Result<(), EvalError> {
+    evaluate_variants(std::slice::from_ref(model), inputs, columns, out, threads)
+}
+
+/// [`evaluate_columns`] for each of `models` (the same tyre with other parameter values, say) at the same
+/// inputs, into the (P, k, N) buffer `out`: block `v` of k N values is that of `models[v]`. The points of every
+/// model are split in contiguous chunks over `threads` threads together.
+pub fn evaluate_variants(
+    models: &[Model],
+    inputs: &BatchInput,
+    columns: &[usize],
+    out: &mut [f64],
+    threads: usize,
+) -> Result<(), EvalError> {
+    let n = inputs.fz.len();
+    inputs.check(n)?;
+    if let Some(&index) = columns.iter().find(|&&c| c >= N_OUTPUTS) {
+        return Err(EvalError::UnknownOutput { index });
+    }
+    let k = columns.len();
+    if out.len() != models.len() * k * n {
+        return Err(EvalError::LengthMismatch {
+            expected: models.len() * k * n,
+            name: "out",
+            got: out.len(),
+        });
+    }
+    if k == 0 || n == 0 {
+        return Ok(());
+    }
+    let asked = Outputs::from_indices(columns);
+    // Enough chunks per model that every thread has one, whatever the number of models.
+    let chunk = n.div_ceil(threads.div_ceil(models.len()).max(1)).max(1);
+    let mut pieces = Vec::new();
+    for (model, block) in models.iter().zip(out.chunks_mut(k * n)) {
+        let need = Needs::of(model, asked);
+        let mut parts: Vec<Vec<&mut [f64]>> = Vec::new();
+        for column in block.chunks_mut(n) {
+            for (c, part) in column.chunks_mut(chunk).enumerate() {
+                match parts.get_mut(c) {
+                    Some(piece) => piece.push(part),
+                    None => parts.push(vec![part]),
+                }
+            }
+        }
+        pieces.extend(
+            parts
+                .into_iter()
+                .enumerate()
+                .map(|(c, piece)| (model, need, c * chunk, piece)),
+        );
+    }
+    in_parallel(
+        pieces.into_iter(),
+        threads,
+        |(model, need, start, mut piece)| {
+            let len = piece.first().map_or(0, |part| part.len());
+            for i in 0..len {
+                let row = model.work_out(&inputs.point(start + i), &need).to_array();
+                for (part, &c) in piece.iter_mut().zip(columns) {
+                    part[i] = row[c];
+                }
+            }
+        },
+    );
+    Ok(())
+}
+
+/// Run `work` on every item of `items`, on the calling thread and up to `threads - 1` more, each taking the
+/// next item until none is left. No work runs under the lock, so it is never poisoned; a thread the system
+/// refuses to start only slows the work down.
+fn in_parallel<T, I>(items: I, threads: usize, work: impl Fn(T) + Sync)
+where
+    T: Send,
+    I: ExactSizeIterator<Item = T> + Send,
+{
+    let helpers = threads.min(items.len()).saturating_sub(1);
+    let items = Mutex::new(items);
+    let take = || loop {
+        let next = items.lock().unwrap_or_else(PoisonError::into_inner).next();
+        let Some(item) = next else { break };
+        work(item);
     };
     std::thread::scope(|scope| {
         for _ in 0..helpers {
             if std::thread::Builder::new()
-                .spawn_scoped(scope, work)
+                .spawn_scoped(scope, take)
                 .is_err()
             {
                 break;
             }
         }
-        work();
+        take();
     });
-    Ok(())
 }
 
 impl BatchInput<'_> {

@@ -24,6 +24,19 @@ pub(crate) struct PureLateral {
     pub svy: f64,
 }
 
+impl PureLateral {
+    /// Not worked out: the outputs asked for do not need it (docs/outputs.md#selection).
+    pub const NAN: PureLateral = PureLateral {
+        fy0: f64::NAN,
+        muy: f64::NAN,
+        kya: f64::NAN,
+        by: f64::NAN,
+        cy: f64::NAN,
+        shy: f64::NAN,
+        svy: f64::NAN,
+    };
+}
+
 /// Cornering stiffness K_y_alpha (4.E25) [N/rad] at camber `gamma_s`, with the turn-slip reduction `zeta3` (4.79).
 pub(crate) fn cornering_stiffness(m: &Model, pt: &Point, gamma_s: f64, zeta3: f64) -> f64 {
     let p = &m.p;

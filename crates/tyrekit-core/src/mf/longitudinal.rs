@@ -17,6 +17,15 @@ pub(crate) struct PureLongitudinal {
     pub kxk: f64,
 }
 
+impl PureLongitudinal {
+    /// Not worked out: the outputs asked for do not need it (docs/outputs.md#selection).
+    pub const NAN: PureLongitudinal = PureLongitudinal {
+        fx0: f64::NAN,
+        mux: f64::NAN,
+        kxk: f64::NAN,
+    };
+}
+
 /// F_x0 with its friction coefficient and slip stiffness, (4.E9)-(4.E18).
 pub(crate) fn pure(m: &Model, pt: &Point, z: &Zeta) -> PureLongitudinal {
     let p = &m.p;

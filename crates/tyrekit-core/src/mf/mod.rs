@@ -10,6 +10,7 @@ mod evaluate;
 mod inputs;
 mod lateral;
 mod longitudinal;
+mod outputs;
 mod overturning;
 pub mod ply_conicity;
 mod rolling;
@@ -49,9 +50,10 @@ pub(crate) fn sgn_plus(x: f64) -> f64 {
 }
 
 pub use evaluate::{
-    evaluate, evaluate_batch, evaluate_batch_parallel, BatchInput, EvalError, InvalidParameter,
-    Model,
+    evaluate, evaluate_batch, evaluate_batch_parallel, evaluate_columns, evaluate_variants,
+    BatchInput, EvalError, InvalidParameter, Model,
 };
+pub use outputs::{Outputs, UnknownOutput};
 pub use variant::{CamberInput, Formulation, Options, PlyConicity, SlipAngleInput, Variant};
 
 /// One operating point, ISO-W contact-point axes, SI units.
@@ -76,7 +78,7 @@ pub struct Input {
 }
 
 macro_rules! outputs {
-    ($( $field:ident, $name:literal, $unit:literal, $doc:literal; )*) => {
+    ($( $field:ident, $bit:ident, $name:literal, $unit:literal, $doc:literal; )*) => {
         /// Everything one evaluation gives, in MFeval's column order without iKya.
         #[repr(C)]
         #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -91,6 +93,13 @@ macro_rules! outputs {
         /// Number of [`Output`] fields.
         pub const N_OUTPUTS: usize = OUTPUT_NAMES.len();
 
+        /// The position of each [`Output`] field in [`OUTPUT_NAMES`].
+        #[allow(non_camel_case_types, reason = "one variant per output, named as the output")]
+        #[derive(Clone, Copy)]
+        enum Position {
+            $( $field, )*
+        }
+
         impl Output {
             /// The fields in [`OUTPUT_NAMES`] order.
             pub fn to_array(&self) -> [f64; N_OUTPUTS] {
@@ -101,38 +110,50 @@ macro_rules! outputs {
             pub fn nan() -> Self {
                 Output { $( $field: f64::NAN, )* }
             }
+
+            /// Every field outside `outputs` set to NaN.
+            pub(crate) fn keep(&mut self, outputs: Outputs) {
+                $( if !outputs.contains(Outputs::$bit) { self.$field = f64::NAN; } )*
+            }
+        }
+
+        impl Outputs {
+            $(
+                #[doc = concat!("`", $name, "`: ", $doc, ".")]
+                pub const $bit: Outputs = Outputs::at(Position::$field as usize);
+            )*
         }
     };
 }
 
 outputs! {
-    fx, "fx", "N", "longitudinal force F_x";
-    fy, "fy", "N", "lateral force F_y";
-    fz, "fz", "N", "normal load F_z (the input, >= 0)";
-    mx, "mx", "N m", "overturning couple M_x";
-    my, "my", "N m", "rolling resistance moment M_y";
-    mz, "mz", "N m", "aligning torque M_z";
-    kappa, "kappa", "-", "longitudinal slip used (after low-speed scaling)";
-    alpha, "alpha", "rad", "slip angle (the input)";
-    gamma, "gamma", "rad", "inclination angle (the input)";
-    phit, "phit", "1/m", "turn slip used";
-    vx, "vx", "m/s", "forward speed";
-    p, "p", "Pa", "inflation pressure used";
-    re, "re", "m", "effective rolling radius R_e";
-    rho, "rho", "m", "radial deflection rho_z";
-    two_a, "two_a", "m", "contact patch length 2a";
-    t, "t", "m", "pneumatic trail t";
-    mux, "mux", "-", "longitudinal friction coefficient mu_x";
-    muy, "muy", "-", "lateral friction coefficient mu_y";
-    omega, "omega", "rad/s", "wheel spin rate";
-    rl, "rl", "m", "loaded radius R_l";
-    two_b, "two_b", "m", "contact patch width 2b";
-    mzr, "mzr", "N m", "residual aligning torque M_zr";
-    cx, "cx", "N/m", "longitudinal carcass stiffness";
-    cy, "cy", "N/m", "lateral carcass stiffness";
-    cz, "cz", "N/m", "vertical stiffness";
-    kya, "kya", "N/rad", "cornering stiffness K_y_alpha";
-    sigmax, "sigmax", "m", "longitudinal relaxation length";
-    sigmay, "sigmay", "m", "lateral relaxation length";
-    kxk, "kxk", "N", "longitudinal slip stiffness K_x_kappa";
+    fx, FX, "fx", "N", "longitudinal force F_x";
+    fy, FY, "fy", "N", "lateral force F_y";
+    fz, FZ, "fz", "N", "normal load F_z (the input, >= 0)";
+    mx, MX, "mx", "N m", "overturning couple M_x";
+    my, MY, "my", "N m", "rolling resistance moment M_y";
+    mz, MZ, "mz", "N m", "aligning torque M_z";
+    kappa, KAPPA, "kappa", "-", "longitudinal slip used (after low-speed scaling)";
+    alpha, ALPHA, "alpha", "rad", "slip angle (the input)";
+    gamma, GAMMA, "gamma", "rad", "inclination angle (the input)";
+    phit, PHIT, "phit", "1/m", "turn slip used";
+    vx, VX, "vx", "m/s", "forward speed";
+    p, P, "p", "Pa", "inflation pressure used";
+    re, RE, "re", "m", "effective rolling radius R_e";
+    rho, RHO, "rho", "m", "radial deflection rho_z";
+    two_a, TWO_A, "two_a", "m", "contact patch length 2a";
+    t, T, "t", "m", "pneumatic trail t";
+    mux, MUX, "mux", "-", "longitudinal friction coefficient mu_x";
+    muy, MUY, "muy", "-", "lateral friction coefficient mu_y";
+    omega, OMEGA, "omega", "rad/s", "wheel spin rate";
+    rl, RL, "rl", "m", "loaded radius R_l";
+    two_b, TWO_B, "two_b", "m", "contact patch width 2b";
+    mzr, MZR, "mzr", "N m", "residual aligning torque M_zr";
+    cx, CX, "cx", "N/m", "longitudinal carcass stiffness";
+    cy, CY, "cy", "N/m", "lateral carcass stiffness";
+    cz, CZ, "cz", "N/m", "vertical stiffness";
+    kya, KYA, "kya", "N/rad", "cornering stiffness K_y_alpha";
+    sigmax, SIGMAX, "sigmax", "m", "longitudinal relaxation length";
+    sigmay, SIGMAY, "sigmay", "m", "lateral relaxation length";
+    kxk, KXK, "kxk", "N", "longitudinal slip stiffness K_x_kappa";
 }

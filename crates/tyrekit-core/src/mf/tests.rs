@@ -1116,3 +1116,226 @@ fn the_ply_conicity_option_builds_the_effective_model() {
         base.with_effective_ply_conicity(false).evaluate(&input)
     );
 }
+
+/// Every combination of the options: variant, input forms, limits, turn slip, formulation, ply-steer and conicity.
+fn every_combination() -> Vec<Options> {
+    let mut all = Vec::new();
+    for variant in [Variant::MfTyre, Variant::Book] {
+        for slip_angle in [SlipAngleInput::Angle, SlipAngleInput::Tangent] {
+            for camber in [CamberInput::Angle, CamberInput::Sine] {
+                for limits in [true, false] {
+                    for turn_slip in [true, false] {
+                        for formulation in [Formulation::Mf61, Formulation::Mf62, Formulation::Mf52]
+                        {
+                            for ply_conicity in [
+                                PlyConicity::AsFitted,
+                                PlyConicity::Effective,
+                                PlyConicity::EffectiveMirrored,
+                            ] {
+                                all.push(Options {
+                                    variant,
+                                    slip_angle,
+                                    camber,
+                                    limits,
+                                    turn_slip,
+                                    formulation,
+                                    ply_conicity,
+                                });
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    all
+}
+
+/// A small xorshift generator: uniform numbers in [0, 1).
+struct Uniform(u64);
+
+impl Uniform {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    fn within(&mut self, low: f64, high: f64) -> f64 {
+        low + (high - low) * self.next()
+    }
+}
+
+/// Random operating points over the whole range: lift-off, standstill and backward running, large slips,
+/// turn slip, the wheel speed given or estimated.
+fn random_points(draw: &mut Uniform, n: usize) -> Vec<Input> {
+    (0..n)
+        .map(|i| Input {
+            fz: draw.within(-500.0, 9000.0),
+            kappa: draw.within(-0.6, 0.6),
+            alpha: draw.within(-0.6, 0.6),
+            gamma: draw.within(-0.2, 0.2),
+            phit: draw.within(-0.5, 0.5),
+            vx: match i % 5 {
+                0 => 0.0,
+                1 => draw.within(-1.0, 1.0),
+                2 => draw.within(-30.0, 0.0),
+                _ => draw.within(0.0, 40.0),
+            },
+            p: draw.within(1.5e5, 3.0e5),
+            omega: (i % 3 == 0).then(|| draw.within(-100.0, 100.0)),
+        })
+        .collect()
+}
+
+/// The outputs of random sets: each one alone, the forces, and random subsets.
+fn selections(draw: &mut Uniform) -> Vec<Outputs> {
+    let mut sets: Vec<Outputs> = (0..N_OUTPUTS).map(Outputs::at).collect();
+    sets.push(Outputs::FORCES);
+    sets.push(Outputs::NONE);
+    for _ in 0..10 {
+        let picked: Vec<usize> = (0..N_OUTPUTS).filter(|_| draw.next() < 0.2).collect();
+        sets.push(Outputs::from_indices(&picked));
+    }
+    sets
+}
+
+#[test]
+fn selected_outputs_are_bit_identical_to_the_full_evaluation() {
+    let mut draw = Uniform(0x9e37_79b9_7f4a_7c15);
+    let sets = selections(&mut draw);
+    let mut params = mf62_like();
+    for (name, value) in [("PHY1", 0.003), ("PVY1", 0.02), ("QDZ6", 0.004)] {
+        params.set(name, value);
+    }
+    for opts in every_combination() {
+        let m = Model::new(params.clone(), opts).unwrap();
+        for input in random_points(&mut draw, 24) {
+            let full = m.evaluate(&input).to_array();
+            for &set in &sets {
+                let some = m.evaluate_outputs(&input, set).to_array();
+                for (i, name) in OUTPUT_NAMES.iter().enumerate() {
+                    if set.contains(Outputs::at(i)) {
+                        assert_eq!(
+                            some[i].to_bits(),
+                            full[i].to_bits(),
+                            "{name} of {set:?} at {input:?} with {opts:?}"
+                        );
+                    } else {
+                        assert!(some[i].is_nan(), "{name} not asked for in {set:?}");
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn columns_hold_the_selected_outputs_of_every_point_whatever_the_split() {
+    let mut draw = Uniform(12345);
+    let points = random_points(&mut draw, 101);
+    let column = |f: fn(&Input) -> f64| points.iter().map(f).collect::<Vec<f64>>();
+    let (fz, kappa, alpha, gamma) = (
+        column(|i| i.fz),
+        column(|i| i.kappa),
+        column(|i| i.alpha),
+        column(|i| i.gamma),
+    );
+    let (phit, vx, p) = (column(|i| i.phit), column(|i| i.vx), column(|i| i.p));
+    let omega = column(|i| i.omega.unwrap_or(50.0));
+    let batch = BatchInput {
+        fz: &fz,
+        kappa: &kappa,
+        alpha: &alpha,
+        gamma: &gamma,
+        phit: &phit,
+        vx: &vx,
+        p: &p,
+        omega: Some(&omega),
+    };
+    let columns = [5, 0, 28, 12, 1];
+    let n = points.len();
+    for opts in every_branch() {
+        let m = Model::new(reference_like(), opts).unwrap();
+        let mut rows = vec![[0.0; N_OUTPUTS]; n];
+        evaluate_batch(&m, &batch, &mut rows).unwrap();
+        for threads in [1, 2, 3, 200] {
+            let mut out = vec![0.0; columns.len() * n];
+            evaluate_columns(&m, &batch, &columns, &mut out, threads).unwrap();
+            for (j, &c) in columns.iter().enumerate() {
+                for (i, row) in rows.iter().enumerate() {
+                    assert_eq!(
+                        out[j * n + i].to_bits(),
+                        row[c].to_bits(),
+                        "{threads} threads"
+                    );
+                }
+            }
+        }
+    }
+    let m = Model::new(reference_like(), Options::default()).unwrap();
+    let mut short = vec![0.0; n];
+    assert_eq!(
+        evaluate_columns(&m, &batch, &[0, 1], &mut short, 1),
+        Err(EvalError::LengthMismatch {
+            expected: 2 * n,
+            name: "out",
+            got: n
+        })
+    );
+    assert_eq!(
+        evaluate_columns(&m, &batch, &[N_OUTPUTS], &mut short, 1),
+        Err(EvalError::UnknownOutput { index: N_OUTPUTS })
+    );
+}
+
+#[test]
+fn variants_are_the_models_evaluated_one_by_one() {
+    let fz = [1000.0, 4000.0, 7000.0, 5000.0, 3000.0];
+    let zeros = [0.0; 5];
+    let batch = BatchInput {
+        fz: &fz,
+        kappa: &[0.1, -0.1, 0.0, 0.05, 0.2],
+        alpha: &[0.0, 0.1, -0.2, 0.05, 0.01],
+        gamma: &zeros,
+        phit: &zeros,
+        vx: &[20.0; 5],
+        p: &[2e5; 5],
+        omega: None,
+    };
+    let models: Vec<Model> = [1.2, 1.3, 1.4]
+        .iter()
+        .map(|&pcy1| {
+            let mut p = reference_like();
+            p.set("PCY1", pcy1);
+            Model::new(p, Options::default()).unwrap()
+        })
+        .collect();
+    let columns = [1, 5];
+    for threads in [1, 2, 7] {
+        let mut all = vec![0.0; models.len() * columns.len() * fz.len()];
+        evaluate_variants(&models, &batch, &columns, &mut all, threads).unwrap();
+        for (m, block) in models.iter().zip(all.chunks(columns.len() * fz.len())) {
+            let mut one = vec![0.0; columns.len() * fz.len()];
+            evaluate_columns(m, &batch, &columns, &mut one, 1).unwrap();
+            assert_eq!(block, &one[..]);
+        }
+    }
+}
+
+#[test]
+fn outputs_are_named_as_the_output_names() {
+    assert_eq!(
+        Outputs::from_names(&["fx", "fy", "mz", "mx", "my"]),
+        Ok(Outputs::FORCES)
+    );
+    assert_eq!(Outputs::from_names(OUTPUT_NAMES), Ok(Outputs::ALL));
+    assert_eq!(Outputs::from_names::<&str>(&[]), Ok(Outputs::NONE));
+    let unknown = Outputs::from_names(&["fx", "Fy"]).unwrap_err();
+    assert_eq!(unknown.name, "Fy");
+    assert!(unknown
+        .to_string()
+        .starts_with("unknown output \"Fy\"; outputs: fx, fy, fz"));
+    assert_eq!(Outputs::at(N_OUTPUTS), Outputs::NONE);
+}
