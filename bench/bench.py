@@ -2,10 +2,13 @@
 
 Run: python bench/bench.py [--points N] [--tir FILE]
 
-Prints evaluations per second for a batch of combined-slip points (one thread, so per core), the cost of one
-single-point ``steady_state`` call from Python, and, as a yardstick, the same batch through a straightforward
-numpy implementation of the pure-slip F_x0 and F_y0 formulas (4.E9)-(4.E30) alone: far less work than the full
-model (no combined slip, no moments, no rolling radius), so a lower bound on the work per point.
+Prints the cost per point of a batch of combined-slip points through the scalar path of the compiled core, on
+one thread (so per core): all 29 outputs, and the forces and moments alone (``outputs=tyrekit.FORCES``: F_x,
+F_y, M_z, M_x, M_y, docs/outputs.md#selection); the same on every core with its scaling over one thread; the
+cost of one single-point ``steady_state`` call from Python; and, as a yardstick, the same batch through a
+straightforward numpy implementation of the pure-slip F_x0 and F_y0 formulas (4.E9)-(4.E30) alone: far less work
+than the full model (no combined slip, no moments, no rolling radius), so a lower bound on the work per point.
+Each batch figure is also given as its speed relative to that baseline (> 1: faster), beside issue 10's targets.
 """
 
 from __future__ import annotations
@@ -15,7 +18,7 @@ import os
 import statistics
 import time
 from pathlib import Path
-from typing import Callable, Dict, Mapping
+from typing import Callable, Dict, Mapping, Optional, Sequence
 
 import numpy as np
 import numpy.typing as npt
@@ -26,6 +29,14 @@ Array = npt.NDArray[np.float64]
 EPS = 1e-6
 """Sign-aware epsilon in the B denominators, as in MFeval."""
 DEFAULT_TIR = Path(__file__).resolve().parent.parent / "examples" / "MagicFormula61_Parameters.tir"
+TARGET_FULL = 1.0
+"""Issue 10: all 29 outputs at least as fast as the baseline, per core."""
+TARGET_FORCES = 2.5
+"""Issue 10: the forces and moments alone at least 2.5 times as fast as the baseline, per core."""
+TARGET_SCALING = 1.8
+"""Issue 10: two threads at least 1.8 times as fast as one."""
+TARGET_SINGLE_US = 1.5
+"""Issue 10: one single-point call from Python in at most 1.5 us."""
 
 
 def pure_slip_fx0_fy0(p: Mapping[str, float], fz: Array, kappa: Array, alpha: Array, gamma: Array,
@@ -109,22 +120,32 @@ def main() -> None:
     pressure = params["INFLPRES"]
 
     tyre.steady_state(fz[:1000], kappa[:1000], alpha[:1000], gamma[:1000])
-    ours = best_seconds(lambda: tyre.steady_state(fz, kappa, alpha, gamma, threads=1), args.repeat)
     cores = os.cpu_count() or 1
-    parallel = best_seconds(lambda: tyre.steady_state(fz, kappa, alpha, gamma, threads=cores), args.repeat)
-    baseline = best_seconds(lambda: pure_slip_fx0_fy0(params, fz, kappa, alpha, gamma, pressure), args.repeat)
+
+    def batch(outputs: Optional[Sequence[str]], threads: int) -> float:
+        run = lambda: tyre.steady_state(fz, kappa, alpha, gamma, outputs=outputs, threads=threads)  # noqa: E731
+        return best_seconds(run, args.repeat) * 1e9 / n
+
+    baseline = best_seconds(lambda: pure_slip_fx0_fy0(params, fz, kappa, alpha, gamma, pressure), args.repeat) * 1e9 / n
+    full, forces = batch(None, 1), batch(tyrekit.FORCES, 1)
+    full_all, forces_all = batch(None, cores), batch(tyrekit.FORCES, cores)
     single = single_call_microseconds(tyre, 20_000)
 
     print(f"property file: {args.tir.name}; {n} combined-slip points: kappa in [-0.3, 0.3], alpha in "
           "[-0.25, 0.25] rad, Fz in [0.3, 1.5] FNOMIN, gamma in [-0.05, 0.05] rad; best of "
-          f"{args.repeat} runs, one thread")
-    print(f"  tyrekit steady_state, full MF 6.1.2 (29 outputs)      {n / ours:14,.0f} points/s per core"
-          f"  ({ours * 1e9 / n:7.1f} ns/point)")
-    print(f"  the same on {cores} threads (the default for large batches) {n / parallel:12,.0f} points/s in all")
-    print(f"  baseline: numpy pure-slip Fx0+Fy0, a lower bound on work {n / baseline:12,.0f} points/s per core"
-          f"  ({baseline * 1e9 / n:7.1f} ns/point)")
-    print(f"  one single-point steady_state call from Python: {single:.1f} us/call (median of 20000)")
+          f"{args.repeat} runs; x baseline = the baseline's ns/point over ours (> 1: faster)")
 
+    def line(what: str, ns: float, target: str) -> None:
+        print(f"  {what:58} {1e9 / ns:12,.0f} points/s  ({ns:7.1f} ns/point, {baseline / ns:5.2f} x baseline{target})")
+
+    line("scalar path, all 29 outputs, one thread", full, f"; target >= {TARGET_FULL:g} x")
+    line("scalar path, forces only (fx fy mz mx my), one thread", forces, f"; target >= {TARGET_FORCES:g} x")
+    for what, ns, one in (("all 29 outputs", full_all, full), ("forces only", forces_all, forces)):
+        line(f"scalar path, {what}, {cores} threads (in all)", ns, f"; {one / ns:.2f} x one thread, target >= "
+             f"{TARGET_SCALING:g} x on 2")
+    line("baseline: numpy pure-slip Fx0+Fy0, a lower bound on work", baseline, "")
+    print(f"  one single-point steady_state call from Python: {single:.2f} us/call (median of 20000; target <= "
+          f"{TARGET_SINGLE_US:g} us)")
 
 if __name__ == "__main__":
     main()

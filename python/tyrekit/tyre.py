@@ -344,6 +344,64 @@ class Tyre:
         table: Array = rows.T
         return table
 
+    def evaluate_variants(
+        self,
+        names: Sequence[str],
+        values: ArrayLike,
+        fz: Array,
+        kappa: Array,
+        alpha: Array,
+        gamma: Array,
+        phit: Array,
+        vx: Array,
+        p: Array,
+        *,
+        omega: Optional[Array] = None,
+        options: Optional[Options] = None,
+        outputs: Optional[Sequence[str]] = None,
+    ) -> Array:
+        """The outputs of N points, as :meth:`evaluate_table` gives them, for P variants of this tyre at once: in
+        one call of the core, the variants and their points split over the threads together (the
+        forward-difference Jacobian of the fitter is one call).
+
+        Parameters
+        ----------
+        names : sequence of str
+            The m parameters (.tir keys, case-insensitive) the variants change.
+        values : array_like
+            (P, m) values [SI]: variant v has ``names[i]`` at ``values[v, i]`` and every other parameter as this
+            tyre has it (which does not change).
+        fz, kappa, alpha, gamma, phit, vx, p : numpy.ndarray
+            The inputs, each a contiguous 1-D float64 array of N points.
+        omega : numpy.ndarray, optional
+            Wheel spin rate [rad/s] of every point; default estimated.
+        options : Options, optional
+            How to evaluate; default ``Options()``.
+        outputs : sequence of str, optional
+            Names of :data:`tyrekit.OUTPUT_NAMES` to compute, in order (default all); only what they need is worked
+            out (docs/outputs.md#selection).
+
+        Returns
+        -------
+        numpy.ndarray
+            (P, k, N) float64: block v is the C-contiguous (k, N) outputs of variant v, row j output ``outputs[j]``.
+
+        Raises
+        ------
+        KeyError
+            For an unknown parameter name.
+        ValueError
+            For ``values`` not a (P, m) array, inputs that are not contiguous float64 of N points, an unknown output
+            name, or a variant whose parameters the equations cannot use.
+        """
+        table = np.ascontiguousarray(values, dtype=np.float64)
+        if table.ndim != 2:
+            raise ValueError(f"values must be a (P, m) array, one row per variant, got shape {table.shape}")
+        picked = None if outputs is None else list(output_names(outputs))
+        return self._core.evaluate_variants(
+            list(names), table, fz, kappa, alpha, gamma, phit, vx, p, omega, resolve(options, {}), picked
+        )
+
     def straight_running(
         self, fz: Optional[float] = None, p: Optional[float] = None, vx: Optional[float] = None
     ) -> StraightRunning:

@@ -4,7 +4,9 @@ Each stage (see :mod:`tyrekit.fit.stages`) fits its parameter group to one measu
 earlier stages fixed, by ``scipy.optimize.least_squares`` (trust-region reflective, bounds). The model is
 evaluated in the MF-Tyre variant with limits off (the inputs are measurements; clipping would flatten the
 gradients) at the measured F_z, kappa, alpha, gamma, V_x and p of every sample of the stage, in one call of
-the core per residual evaluation; the Jacobian is by forward differences, one call per free parameter.
+the core per residual evaluation, which works out only the channels the residuals compare
+(docs/outputs.md#selection); the Jacobian is by forward differences, all its columns in one call of the core
+(:meth:`tyrekit.Tyre.evaluate_variants`, one variant of the tyre per free parameter).
 """
 
 from __future__ import annotations
@@ -14,11 +16,22 @@ import math
 import os
 import time
 from dataclasses import dataclass, field, replace
-from typing import Callable, ContextManager, Dict, FrozenSet, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import (
+    Callable,
+    ContextManager,
+    Dict,
+    FrozenSet,
+    Iterator,
+    List,
+    Mapping,
+    Optional,
+    Sequence,
+    Tuple,
+    Union,
+)
 
 import numpy as np
 
-from tyrekit import _core
 from tyrekit.fit.condition import condition_groups, domain_mask, free_rolling, sweep_kinds
 from tyrekit.fit.quality import FitReport, StageMetrics, WorstBlock, stage_metrics, summarise
 from tyrekit.fit.stages import (
@@ -64,7 +77,6 @@ STALL_DECREASE = 1e-5
 """A pass also stops when its last :data:`STALL_ITERATIONS` iterations lowered the cost by less than this
 fraction of it, together. At FTOL alone, a step at a time, the M_z0 stage of the full-size rig-like pair crept
 on for 466 iterations (60 s) and the M_x stage 150 (35 s) for the last 1 % of their cost."""
-OUTPUT_INDEX = {name: i for i, name in enumerate(_core.OUTPUT_NAMES)}
 FIT_OPTIONS = Options(limits=False)
 """How the model is evaluated against the measurements: MF-Tyre forms, limits off (see the module docstring)."""
 REFINED_STAGES = ("fx0", "fy0", "mz0", "fx", "fy", "mz")
@@ -198,14 +210,18 @@ class _Inputs:
             )
         ]
 
-    def evaluate(self, tyre: Tyre) -> Array:
-        """(n, 29) outputs, MF-Tyre variant, limits off."""
-        return tyre.evaluate_table(*self.columns, options=FIT_OPTIONS)
+    def evaluate(self, tyre: Tyre, channels: Sequence[str]) -> Array:
+        """(n, k) outputs ``channels`` (only they are worked out), MF-Tyre variant, limits off."""
+        return tyre.evaluate_table(*self.columns, options=FIT_OPTIONS, outputs=channels)
+
+    def variants(self, tyre: Tyre, names: Sequence[str], values: Array, channels: Sequence[str]) -> Array:
+        """(P, k, n) outputs ``channels`` of the P variants of ``tyre`` with ``names`` at the rows of ``values``."""
+        return tyre.evaluate_variants(names, values, *self.columns, options=FIT_OPTIONS, outputs=channels)
 
 
 def _outputs(tyre: Tyre, data: Dataset, channels: Sequence[str]) -> List[Array]:
-    table = _Inputs(data, tyre).evaluate(tyre)
-    return [table[:, OUTPUT_INDEX[c]] for c in channels]
+    table = _Inputs(data, tyre).evaluate(tyre, channels)
+    return [table[:, j] for j in range(len(channels))]
 
 
 def levels_of(data: Dataset, fnomin: float) -> Levels:
@@ -528,7 +544,8 @@ def _refine(settings: _Settings, tyre: Tyre, dataset: Dataset, outcomes: Sequenc
             skipped="no force or moment stage was fitted",
         )
     data = _even_subset(dataset, settings.max_samples)
-    model = _Inputs(data, tyre).evaluate(tyre)
+    channels = [c for c in dict.fromkeys(c for _, targets in REFINE_TARGETS for c in targets) if c in data]
+    model = dict(zip(channels, _outputs(tyre, data, channels)))
     groups: List[Tuple[str, Mask, float]] = []
     for kind, mask in sweep_kinds(data):
         for channel in dict(REFINE_TARGETS)[kind]:
@@ -537,7 +554,7 @@ def _refine(settings: _Settings, tyre: Tyre, dataset: Dataset, outcomes: Sequenc
             inside = mask & np.isfinite(data[channel])
             if inside.sum() < MIN_SAMPLES:
                 continue
-            error = float(np.sqrt(np.mean((model[inside, OUTPUT_INDEX[channel]] - data[channel][inside]) ** 2)))
+            error = float(np.sqrt(np.mean((model[channel][inside] - data[channel][inside]) ** 2)))
             groups.append((channel, inside, error))
     if not groups:
         return StageOutcome(
@@ -757,6 +774,23 @@ class _Stalled(Exception):
         self.x = x
 
 
+class _Changed(Mapping[str, float]):
+    """The parameters of a tyre with some of them changed, read-only: what the constraints of a variant read."""
+
+    def __init__(self, params: Mapping[str, float], changes: Dict[str, float]) -> None:
+        self.params = params
+        self.changes = changes
+
+    def __getitem__(self, name: str) -> float:
+        return self.changes[name] if name in self.changes else self.params[name]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.params)
+
+    def __len__(self) -> int:
+        return len(self.params)
+
+
 class _Problem:
     """A least-squares problem over the compiled model: weighted residuals of one or more measured channels,
     constraint penalties, and the forward-difference Jacobian.
@@ -786,7 +820,8 @@ class _Problem:
         self.levels = levels
         self.limits = [bounds.get(k, (-math.inf, math.inf)) for k in free]
         self.inputs = _Inputs(data, tyre)
-        self.columns = [OUTPUT_INDEX[channel] for channel, _ in targets]
+        self.channels = list(dict.fromkeys(channel for channel, _ in targets))
+        self.columns = [self.channels.index(channel) for channel, _ in targets]
         self.rows = [np.flatnonzero((w != 0.0) & np.isfinite(data[channel])) for channel, w in targets]
         self.measured = [data[channel][rows] for (channel, _), rows in zip(targets, self.rows)]
         self.weights = [w[rows] for (_, w), rows in zip(targets, self.rows)]
@@ -822,24 +857,29 @@ class _Problem:
             return self._last[1]
         self.set(x)
         self.nfev += 1
-        table = self.inputs.evaluate(self.tyre)
+        r = self._of(self.inputs.evaluate(self.tyre, self.channels).T, self.params)
+        self._last = (key, r)
+        return r
+
+    def _of(self, outputs: Array, params: Mapping[str, float]) -> Array:
+        """The residuals of the (k, n) model ``outputs`` of the channels, with the penalties at ``params``."""
         parts = [
-            (table[rows, c] - m) * w for c, rows, m, w in zip(self.columns, self.rows, self.measured, self.weights)
+            (outputs[c, rows] - m) * w for c, rows, m, w in zip(self.columns, self.rows, self.measured, self.weights)
         ]
         r = np.concatenate(parts) if len(parts) > 1 else parts[0]
         r = np.where(np.isfinite(r), r, 10.0)
         if self.constraints:
-            g = np.concatenate([np.ravel(c(self.params, self.levels)) for _, c in self.constraints])
+            g = np.concatenate([np.ravel(c(params, self.levels)) for _, c in self.constraints])
             r = np.concatenate([r, self.penalty * np.minimum(g, 0.0)])
-        self._last = (key, r)
         return r
 
     def cost(self, x: Array) -> float:
         return float(0.5 * np.sum(self.residuals(x) ** 2))
 
     def jacobian(self, x: Array) -> Array:
-        """The forward-difference Jacobian at ``x``, an accepted iterate of the optimiser; raises
-        :class:`_Stalled` instead when the cost at the iterates has stalled."""
+        """The forward-difference Jacobian at ``x``, an accepted iterate of the optimiser, its columns in one call of
+        the core (one variant of the tyre per column); raises :class:`_Stalled` instead when the cost at the
+        iterates has stalled. The tyre stays at ``x``."""
         r0 = self.residuals(x).copy()
         self._costs.append(float(0.5 * np.sum(r0**2)))
         if (
@@ -848,15 +888,16 @@ class _Problem:
         ):
             raise _Stalled(x.copy())
         lo, hi = self.bounds()
+        steps = DIFF_STEP * np.maximum(np.abs(x), 0.1)
+        steps = np.where(x + steps > hi, -steps, steps)
+        variants = np.repeat(x[None, :], x.size, axis=0)
+        variants[np.arange(x.size), np.arange(x.size)] += steps
+        outputs = self.inputs.variants(self.tyre, self.free, variants, self.channels)
+        self.nfev += x.size
         jac = np.empty((r0.size, x.size), order="F")
         for j in range(x.size):
-            h = DIFF_STEP * max(abs(x[j]), 0.1)
-            if x[j] + h > hi[j]:
-                h = -h
-            xj = x.copy()
-            xj[j] += h
-            jac[:, j] = (self.residuals(xj) - r0) / h
-        self.residuals(x)
+            params = _Changed(self.params, dict(zip(self.free, map(float, variants[j]))))
+            jac[:, j] = (self._of(outputs[j], params) - r0) / steps[j]
         self.iterations += 1
         if self.progress is not None:
             self.progress(Progress(self.name, "iteration", self.iterations, self.nfev, self._costs[-1]))
