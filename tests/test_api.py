@@ -510,3 +510,25 @@ def test_mf62_and_mf52_files_evaluate_in_every_mode(name: str, mode: int) -> Non
     assert np.all(out[:, tyrekit.MFEVAL_COLUMNS.index("Rl")] < tyre.params["UNLOADED_RADIUS"] * 1.01)
     fy = out[:, tyrekit.MFEVAL_COLUMNS.index("Fy")].reshape(kappa.shape)
     assert np.all(fy[-1, 2] < 0.0 < fy[0, 2])  # positive slip angle: force to the right
+
+
+def test_variants_are_the_tyre_evaluated_with_each_row_of_values(mf61: tyrekit.Tyre) -> None:
+    n = 50
+    columns = [np.full(n, 4000.0), np.linspace(-0.2, 0.2, n), np.linspace(0.1, -0.1, n), np.full(n, 0.02)]
+    columns += [np.zeros(n), np.full(n, 20.0), np.full(n, 2.2e5)]
+    names = ("PCY1", "pdy1", "QBZ1")
+    start = [mf61.params[k] for k in names]
+    values = np.array([start, [1.1 * v for v in start], [start[0], start[1], 2.0 * start[2]]])
+    got = mf61.evaluate_variants(names, values, *columns, outputs=("mz", "fy"))
+    assert got.shape == (3, 2, n)
+    assert [mf61.params[k] for k in names] == start  # the tyre itself is left as it is
+    for row, block in zip(values, got):
+        changed = tyrekit.parse_tir(mf61.to_tir_string(), "copy")
+        changed.params.update(dict(zip(names, row)))
+        np.testing.assert_array_equal(block.T, changed.evaluate_table(*columns, outputs=("mz", "fy")))
+    with pytest.raises(KeyError, match="NOT_A_KEY"):
+        mf61.evaluate_variants(["NOT_A_KEY"], [[1.0]], *columns)
+    with pytest.raises(ValueError, match="must be positive"):
+        mf61.evaluate_variants(["FNOMIN"], [[-1.0]], *columns)
+    with pytest.raises(ValueError, match=r"\(P, m\)"):
+        mf61.evaluate_variants(["FNOMIN"], [1.0], *columns)

@@ -469,7 +469,7 @@ pub fn evaluate_batch_parallel(
         return evaluate_batch(model, inputs, out);
     }
     inputs.check(out.len())?;
-    let chunk = out.len().div_ceil(threads).max(1);
+    let chunk = chunk_len(out.len(), threads);
     in_parallel(out.chunks_mut(chunk).enumerate(), threads, |(k, rows)| {
         for (j, row) in rows.iter_mut().enumerate() {
             *row = model.evaluate(&inputs.point(k * chunk + j)).to_array();
@@ -519,8 +519,7 @@ pub fn evaluate_variants(
         return Ok(());
     }
     let asked = Outputs::from_indices(columns);
-    // Enough chunks per model that every thread has one, whatever the number of models.
-    let chunk = n.div_ceil(threads.div_ceil(models.len()).max(1)).max(1);
+    let chunk = chunk_len(n, threads.div_ceil(models.len()));
     let mut pieces = Vec::new();
     for (model, block) in models.iter().zip(out.chunks_mut(k * n)) {
         let need = Needs::of(model, asked);
@@ -554,6 +553,20 @@ pub fn evaluate_variants(
         },
     );
     Ok(())
+}
+
+/// Chunks per thread of a batch split over threads: smaller chunks than one per thread, so that a thread the
+/// system holds up (the machine shared) leaves its work to the others.
+const CHUNKS_PER_THREAD: usize = 8;
+/// Fewest points in such a chunk, so that taking one costs little beside evaluating it.
+const MIN_CHUNK: usize = 256;
+
+/// The points in each chunk of `n` points split over `threads` threads (at least 1).
+fn chunk_len(n: usize, threads: usize) -> usize {
+    if threads <= 1 {
+        return n.max(1);
+    }
+    n.div_ceil(threads * CHUNKS_PER_THREAD).max(MIN_CHUNK)
 }
 
 /// Run `work` on every item of `items`, on the calling thread and up to `threads - 1` more, each taking the

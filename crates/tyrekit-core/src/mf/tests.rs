@@ -1234,7 +1234,7 @@ fn selected_outputs_are_bit_identical_to_the_full_evaluation() {
 #[test]
 fn columns_hold_the_selected_outputs_of_every_point_whatever_the_split() {
     let mut draw = Uniform(12345);
-    let points = random_points(&mut draw, 101);
+    let points = random_points(&mut draw, 1100); // more than one chunk of 256 on 2 or 3 threads
     let column = |f: fn(&Input) -> f64| points.iter().map(f).collect::<Vec<f64>>();
     let (fz, kappa, alpha, gamma) = (
         column(|i| i.fz),
