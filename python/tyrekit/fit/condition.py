@@ -627,10 +627,10 @@ def compensate_drift(dataset: Dataset) -> Dataset:
     return out
 
 
-def _binned_difference(slip: Array, values: Array, later: Array, first: Array, edges: Array) -> float:
+def _binned_difference(slip: Array, values: Array, later: Mask, first: Mask, edges: Array) -> float:
     """Mean over the slip bins occupied by both sweeps of (mean of ``values`` in ``later`` - in ``first``)."""
 
-    def means(mask: Array) -> Array:
+    def means(mask: Mask) -> Array:
         index = np.clip(np.searchsorted(edges, slip[mask], side="right") - 1, 0, len(edges) - 2)
         counts = np.bincount(index, minlength=len(edges) - 1)
         sums = np.bincount(index, weights=values[mask], minlength=len(edges) - 1)

@@ -288,7 +288,7 @@ class _Schedule(NamedTuple):
     """Elapsed time ET [s]."""
     block: npt.NDArray[np.intp]
     """Block index of each sample (the run-up belongs to the first block)."""
-    starts: Array
+    starts: npt.NDArray[np.intp]
     """Index of the first sample of each block, and the number of samples at the end."""
     gaps: Array
     """Time without samples before each block [s] (0 before the first)."""
@@ -356,7 +356,7 @@ def _schedule(protocol: Protocol, scale: float, rng: np.random.Generator) -> _Sc
     run_up = max(int(round(RUN_UP * scale * RATE)), 1)
     sweep = np.concatenate([np.zeros(run_up)] + [_triangle(k) for k in sizes])
     sizes[0] += run_up
-    starts = np.concatenate([[0], np.cumsum(sizes)])
+    starts = np.concatenate([[0], np.cumsum(sizes)]).astype(np.intp)
     block = np.repeat(np.arange(len(sizes), dtype=np.intp), sizes)
     gaps = np.concatenate([[0.0], rng.uniform(*GAP, len(sizes) - 1)])
     first_times = np.cumsum(gaps + np.concatenate([[0], sizes[:-1]]) / RATE)
@@ -377,7 +377,7 @@ def _triangle(n: int) -> Array:
     return np.where(phase < 1.0, phase, np.where(phase < 3.0, 2.0 - phase, phase - 4.0))
 
 
-def _lag(command: Array, starts: Array, time_constant: float) -> Array:
+def _lag(command: Array, starts: npt.NDArray[np.intp], time_constant: float) -> Array:
     """``command`` through a first-order lag of ``time_constant`` [s], settled on it at each block's start."""
     decay = np.full(len(command), math.exp(-1.0 / (RATE * time_constant)) if time_constant > 0.0 else 0.0)
     gain = (1.0 - decay) * command

@@ -339,7 +339,7 @@ _SIGNS = np.array([-1.0, 1.0])
 def _e_x(p: Mapping[str, float], lv: Levels) -> Array:
     """E_x (4.E14) at every load step and both signs of kappa_x."""
     d = lv.dfz[:, None]
-    return (p["PEX1"] + p["PEX2"] * d + p["PEX3"] * d * d) * (1.0 - p["PEX4"] * _SIGNS[None, :])
+    return np.asarray((p["PEX1"] + p["PEX2"] * d + p["PEX3"] * d * d) * (1.0 - p["PEX4"] * _SIGNS[None, :]))
 
 
 def _e_y(p: Mapping[str, float], lv: Levels) -> Array:
