@@ -24,7 +24,7 @@ def output_names(outputs: Sequence[str]) -> Tuple[str, ...]:
     Parameters
     ----------
     outputs : sequence of str
-        Names of :data:`tyrekit.OUTPUT_NAMES`, in the order wanted.
+        Names of :data:`tyrekit.OUTPUT_NAMES`, in the order wanted (one name may be given as a str).
 
     Returns
     -------
