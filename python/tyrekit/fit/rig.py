@@ -356,7 +356,7 @@ def _schedule(protocol: Protocol, scale: float, rng: np.random.Generator) -> _Sc
     run_up = max(int(round(RUN_UP * scale * RATE)), 1)
     sweep = np.concatenate([np.zeros(run_up)] + [_triangle(k) for k in sizes])
     sizes[0] += run_up
-    starts = np.concatenate([[0], np.cumsum(sizes)])
+    starts = np.concatenate([[0], np.cumsum(sizes)]).astype(np.intp)
     block = np.repeat(np.arange(len(sizes), dtype=np.intp), sizes)
     gaps = np.concatenate([[0.0], rng.uniform(*GAP, len(sizes) - 1)])
     first_times = np.cumsum(gaps + np.concatenate([[0], sizes[:-1]]) / RATE)
