@@ -36,6 +36,12 @@ def test_a_bad_value_is_refused_on_construction(field: str, value: str, valid: s
         tyrekit.Options().replace(**{field: value})
 
 
+@pytest.mark.parametrize("threads", [0, -1, 1.5, True, "2"])
+def test_threads_must_be_a_whole_number_of_at_least_one(threads: object) -> None:
+    with pytest.raises(ValueError, match="threads="):
+        tyrekit.Options(threads=threads)  # type: ignore[arg-type]
+
+
 def test_options_are_frozen_and_compare_by_value() -> None:
     options = tyrekit.Options(limits=False)
     with pytest.raises(dataclasses.FrozenInstanceError):

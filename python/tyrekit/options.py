@@ -97,6 +97,9 @@ class Options:
     )
 
     def __post_init__(self) -> None:
+        threads = self.threads
+        if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int) or threads < 1):
+            raise ValueError(f"threads={threads!r} is not a whole number >= 1 or None")
         _core.check_options(self)
 
     def replace(self, **changes: Any) -> Options:
