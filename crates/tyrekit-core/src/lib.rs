@@ -12,6 +12,7 @@ pub mod curve;
 pub mod mf;
 pub mod overturning;
 pub mod params;
+pub mod simd;
 pub mod similarity;
 pub mod tir;
 pub mod tyre;

@@ -1,0 +1,182 @@
+//! The vector math against libm (the f64 functions of `std`) over the whole domain: dense sweeps of the ranges
+//! the model uses, logarithmic sweeps over every binade of both signs, random bit patterns, and the special
+//! values. The maximum errors found are those of docs/simd.md#accuracy.
+
+use super::math;
+use super::{Lanes, Mask, W};
+
+/// A small xorshift generator, so the sample is the same on every run.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+
+    /// Uniform in [lo, hi).
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
+    }
+}
+
+/// Distance in units in the last place between `ours` and the libm value `exact`: NaN must meet NaN, an
+/// infinity the same infinity; finite values count the representable numbers between them.
+fn ulps(ours: f64, exact: f64) -> f64 {
+    if exact.is_nan() || ours.is_nan() {
+        return if exact.is_nan() && ours.is_nan() {
+            0.0
+        } else {
+            f64::INFINITY
+        };
+    }
+    if exact.is_infinite() || ours.is_infinite() {
+        return if ours == exact { 0.0 } else { f64::INFINITY };
+    }
+    let key = |x: f64| {
+        let b = x.to_bits() as i64;
+        if b < 0 {
+            i64::MIN.wrapping_sub(b)
+        } else {
+            b
+        }
+    };
+    (i128::from(key(ours)) - i128::from(key(exact))).abs() as f64
+}
+
+/// Arguments: dense over `dense`, logarithmic over every binade of both signs, random bit patterns, specials.
+fn arguments(dense: (f64, f64)) -> Vec<f64> {
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut xs: Vec<f64> = (0..400_000)
+        .map(|i| dense.0 + (dense.1 - dense.0) * i as f64 / 400_000.0)
+        .collect();
+    for _ in 0..400_000 {
+        let x = 2f64.powf(rng.uniform(-1074.0, 1024.0));
+        xs.push(if rng.next() & 1 == 0 { x } else { -x });
+    }
+    xs.extend((0..400_000).map(|_| f64::from_bits(rng.next())));
+    xs.extend([
+        0.0,
+        -0.0,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NAN,
+        f64::MIN_POSITIVE,
+        -f64::MIN_POSITIVE,
+        5e-324,
+        -5e-324,
+        f64::MAX,
+        -f64::MAX,
+        1.0,
+        -1.0,
+        math::TRIG_MAX,
+        -math::TRIG_MAX,
+    ]);
+    xs
+}
+
+/// The largest error of `ours` against `exact` over `xs`, evaluated through [`Lanes`] in chunks of [`W`].
+fn max_ulps(xs: &[f64], ours: impl Fn(Lanes) -> Lanes, exact: impl Fn(f64) -> f64) -> (f64, f64) {
+    let mut worst = (0.0, f64::NAN);
+    for chunk in xs.chunks(W) {
+        let y = ours(Lanes::load(chunk, 0.5));
+        for (&x, &v) in chunk.iter().zip(&y.0) {
+            let e = ulps(v, exact(x));
+            if e > worst.0 || worst.1.is_nan() && e == worst.0 {
+                worst = (e, x);
+            }
+        }
+    }
+    worst
+}
+
+fn check(
+    name: &str,
+    bound: f64,
+    dense: (f64, f64),
+    ours: impl Fn(Lanes) -> Lanes,
+    exact: impl Fn(f64) -> f64,
+) {
+    let (e, at) = max_ulps(&arguments(dense), ours, exact);
+    eprintln!("{name}: max {e} ulp at {at:e}");
+    assert!(e <= bound, "{name}: {e} ulp at {at:e}");
+}
+
+#[test]
+fn atan_is_within_its_bound_of_libm() {
+    check("atan", 2.0, (-20.0, 20.0), math::atan, f64::atan);
+}
+
+#[test]
+fn sin_cos_tan_are_within_their_bounds_of_libm() {
+    let d = (-20.0, 20.0);
+    check("sin", 2.0, d, math::sin, f64::sin);
+    check("cos", 2.0, d, math::cos, f64::cos);
+    check("tan", 2.0, d, math::tan, f64::tan);
+}
+
+#[test]
+fn exp_and_ln_are_within_their_bounds_of_libm() {
+    check("exp", 2.0, (-745.0, 710.0), math::exp, f64::exp);
+    check("ln", 2.0, (0.0, 4.0), math::ln, f64::ln);
+    check("cbrt", 2.0, (-8.0, 8.0), math::cbrt, f64::cbrt);
+}
+
+#[test]
+fn pow_is_within_its_bound_of_libm() {
+    let mut rng = Rng(12345);
+    let mut worst = 0.0f64;
+    for _ in 0..200_000 {
+        let y = rng.uniform(-4.0, 4.0);
+        let x = Lanes(std::array::from_fn(|_| rng.uniform(0.0, 3.0)));
+        let ours = math::pow(x, y);
+        for (&a, &v) in x.0.iter().zip(&ours.0) {
+            let e = ulps(v, a.powf(y));
+            let allowed = 2.0 + 2.0 * (y * a.ln()).abs();
+            assert!(e <= allowed, "pow({a}, {y}): {e} ulp");
+            worst = worst.max(e / allowed);
+        }
+    }
+    eprintln!("pow: max {worst} of the bound 2 + 2|y ln x| ulp");
+    let specials = [
+        0.0,
+        -0.0,
+        1.0,
+        -1.0,
+        -2.0,
+        -0.5,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NAN,
+        5e-324,
+    ];
+    for y in [0.0, 1.0, 2.0, 3.0, -1.0, -2.0, -3.0, 0.5, -0.5, 0.85, 1e300] {
+        for chunk in specials.chunks(W) {
+            let ours = math::pow(Lanes::load(chunk, 1.0), y);
+            for (&a, &v) in chunk.iter().zip(&ours.0) {
+                let exact = a.powf(y);
+                let allowed = 2.0 + 2.0 * (y * a.abs().ln()).abs();
+                let e = ulps(v, exact);
+                assert!(
+                    e == 0.0 || e <= allowed,
+                    "pow({a}, {y}) = {v}, libm {exact}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn masks_select_lane_by_lane() {
+    let a = Lanes(std::array::from_fn(|i| i as f64));
+    let m = a.lt(3.0);
+    assert_eq!(m, Mask(std::array::from_fn(|i| i < 3)));
+    let s = m.select(a, -1.0);
+    assert_eq!(
+        s.0,
+        std::array::from_fn(|i| if i < 3 { i as f64 } else { -1.0 })
+    );
+    assert!(m.any() && !m.all() && m.or(!m).all() && !m.and(!m).any());
+}
