@@ -6,8 +6,8 @@ use super::ply_conicity::Effective;
 use super::turn_slip::Zeta;
 use super::variant::{Forms, Options, PlyConicity};
 use super::{
-    carcass, contact_patch, lateral, longitudinal, overturning, rolling, rolling_radius, turn_slip,
-    vertical, vertical_62, Input, Output, N_OUTPUTS,
+    carcass, contact_patch, lanes, lateral, longitudinal, overturning, rolling, rolling_radius,
+    turn_slip, vertical, vertical_62, Input, Output, N_OUTPUTS,
 };
 use crate::params::{Params, PARAMS};
 use std::sync::{Mutex, PoisonError};
@@ -305,21 +305,34 @@ pub struct BatchInput<'a> {
 }
 
 /// Evaluate every point of `inputs` into the rows of `out` (one row of [`N_OUTPUTS`] per point, in
-/// [`super::OUTPUT_NAMES`] order). No allocation per point.
+/// [`super::OUTPUT_NAMES`] order). No allocation per point. The points go through the batch kernel, eight at a
+/// time, where it covers the model's options (docs/simd.md#coverage): the answers are
+/// [`Model::evaluate`]'s to 1e-13 (docs/simd.md#agreement).
 pub fn evaluate_batch(
     model: &Model,
     inputs: &BatchInput,
     out: &mut [[f64; N_OUTPUTS]],
 ) -> Result<(), EvalError> {
     inputs.check(out.len())?;
-    for (i, row) in out.iter_mut().enumerate() {
-        *row = model.evaluate(&inputs.point(i)).to_array();
-    }
+    evaluate_rows(model, inputs, 0, out);
     Ok(())
 }
 
+/// Points `start .. start + rows.len()` of `inputs` into `rows`: through the batch kernel where it covers the
+/// model's options (docs/simd.md#coverage), else one at a time.
+fn evaluate_rows(model: &Model, inputs: &BatchInput, start: usize, rows: &mut [[f64; N_OUTPUTS]]) {
+    if lanes::covers(model) {
+        lanes::evaluate_rows(model, inputs, start, rows);
+    } else {
+        for (j, row) in rows.iter_mut().enumerate() {
+            *row = model.evaluate(&inputs.point(start + j)).to_array();
+        }
+    }
+}
+
 /// [`evaluate_batch`] split over `threads` threads in contiguous chunks (on the calling thread for `threads` <= 1).
-/// Every point is evaluated on its own, so the answers are those of [`evaluate_batch`] whatever the split. The
+/// Every point is evaluated on its own, so the answers are those of [`evaluate_batch`] whatever the split (the
+/// chunks are whole multiples of the kernel's eight lanes, docs/simd.md#dispatch). The
 /// calling thread takes chunks too, so a thread the system refuses to start only slows the batch down.
 pub fn evaluate_batch_parallel(
     model: &Model,
@@ -331,16 +344,18 @@ pub fn evaluate_batch_parallel(
         return evaluate_batch(model, inputs, out);
     }
     inputs.check(out.len())?;
-    let chunk = out.len().div_ceil(threads).max(1);
+    let chunk = out
+        .len()
+        .div_ceil(threads)
+        .next_multiple_of(crate::simd::W)
+        .max(1);
     let helpers = out.len().div_ceil(chunk).saturating_sub(1);
     let chunks = Mutex::new(out.chunks_mut(chunk).enumerate());
     let work = || loop {
         // No evaluation runs under the lock, so it is never poisoned; take it back if it were.
         let next = chunks.lock().unwrap_or_else(PoisonError::into_inner).next();
         let Some((k, rows)) = next else { break };
-        for (j, row) in rows.iter_mut().enumerate() {
-            *row = model.evaluate(&inputs.point(k * chunk + j)).to_array();
-        }
+        evaluate_rows(model, inputs, k * chunk, rows);
     };
     std::thread::scope(|scope| {
         for _ in 0..helpers {

@@ -8,6 +8,7 @@ mod carcass;
 mod contact_patch;
 mod evaluate;
 mod inputs;
+mod lanes;
 mod lateral;
 mod longitudinal;
 mod overturning;

@@ -5,9 +5,9 @@ use super::inputs::Point;
 use super::sgn;
 
 /// Tolerance of the effective-rolling-radius iteration [m] (docs/outputs.md#rolling-radius).
-const RE_TOL: f64 = 1e-9;
+pub(super) const RE_TOL: f64 = 1e-9;
 /// Cap on that iteration; it converges in a handful of steps for any physical Q_V1.
-const RE_MAX_ITER: usize = 100;
+pub(super) const RE_MAX_ITER: usize = 100;
 /// Free-spinning radius R_Omega = R_o (q_re0 + q_V1 (Omega R_o / V_o)^2) [m] (Besselink et al. 2010 eq. 1).
 pub(crate) fn free_radius(m: &Model, omega: f64) -> f64 {
     let p = &m.p;

@@ -420,11 +420,14 @@ fn batch_gives_the_single_point_answers_and_checks_lengths() {
     let mut out = vec![[0.0; N_OUTPUTS]; 3];
     evaluate_batch(&m, &batch, &mut out).unwrap();
     for i in [0, 2] {
-        assert_eq!(
-            out[i],
-            m.evaluate(&point(fz[i], kappa[i], alpha[i], 0.0))
-                .to_array()
-        );
+        let single = m.evaluate(&point(fz[i], kappa[i], alpha[i], 0.0));
+        for (b, s) in out[i].iter().zip(single.to_array()) {
+            // the batch kernel's agreement with the scalar path (docs/simd.md#agreement)
+            assert!(
+                (b - s).abs() <= 1e-13 * s.abs(),
+                "batch {b}, single point {s}"
+            );
+        }
     }
     assert!(out[1].iter().all(|v| v.is_nan()));
     for threads in [1, 2, 5] {

@@ -1,0 +1,640 @@
+//! The equations of the scalar modules (`inputs`, `rolling_radius`, `longitudinal`, `lateral`, `aligning`,
+//! `overturning`, `rolling`, `vertical`, `contact_patch`, `carcass`) over [`Lanes`], line by line and in the
+//! same order of operations, so that each lane rounds as the scalar path does except in the transcendental
+//! functions (docs/simd.md#accuracy). Branches on a lane's value are masks and selects; branches on the model
+//! (`Forms`, `Options`) stay branches. Without turn slip every zeta factor is 1 (docs/errata.md#zeta-off): a
+//! product with it is left out (it is exact), a sum keeps it, as the scalar order of operations does.
+
+use super::super::evaluate::Model;
+use super::super::variant::{CamberInput, SlipAngleInput};
+use super::super::vertical::RHO_AT_ZERO_LOAD;
+use super::super::{rolling_radius, EPS};
+use crate::simd::math::{atan, cbrt, cos, exp, pow, sin, tan};
+use crate::simd::{Lanes, Mask};
+use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, PI};
+
+/// The inputs of one chunk, every lane an operating point (finite numbers).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Inputs {
+    pub fz: Lanes,
+    pub kappa: Lanes,
+    pub alpha: Lanes,
+    pub gamma: Lanes,
+    pub phit: Lanes,
+    pub vx: Lanes,
+    pub p: Lanes,
+    pub omega: Option<Lanes>,
+}
+
+/// `inputs::Point` over lanes: the processed inputs and (4.E1)-(4.E8).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Point {
+    pub fz_raw: Lanes,
+    pub fz: Lanes,
+    pub fz_floor: Lanes,
+    pub kappa_in: Lanes,
+    pub kappa_out: Lanes,
+    pub kappa: Lanes,
+    pub gamma: Lanes,
+    pub phit: Lanes,
+    pub vx: Lanes,
+    pub p: Lanes,
+    pub ws: Lanes,
+    pub fz0_adapted: f64,
+    pub dfz: Lanes,
+    pub dpi: Lanes,
+    pub alpha_s: Lanes,
+    pub gamma_s: Lanes,
+    pub gamma_shift: Lanes,
+    pub cos_prime_alpha: Lanes,
+    pub lmux_star: Lanes,
+    pub lmuy_star: Lanes,
+    pub lmux_prime: Lanes,
+    pub lmuy_prime: Lanes,
+}
+
+/// The sine form D sin[C arctan{Bx - E(Bx - arctan Bx)}] of `curve::sine` (4.49).
+#[inline(always)]
+fn sine(b: Lanes, c: f64, d: Lanes, e: Lanes, x: Lanes) -> Lanes {
+    let bx = b * x;
+    d * sin(c * atan(bx - e * (bx - atan(bx)))) // (4.49)
+}
+
+/// cos[C arctan{Bx - E(Bx - arctan Bx)}], the cosine form of `curve::cosine` with D = 1 (4.58).
+#[inline(always)]
+fn cosine_shape(b: Lanes, c: f64, e: Lanes, x: Lanes) -> Lanes {
+    let bx = b * x;
+    cos(c * atan(bx - e * (bx - atan(bx)))) // (4.58)
+}
+
+/// cos(arctan x) = 1/sqrt(1 + x^2), `curve::cos_atan`.
+#[inline(always)]
+fn cos_atan(x: Lanes) -> Lanes {
+    1.0 / (1.0 + x * x).sqrt()
+}
+
+/// The weighting function of `curve::weighting` (4.64), (4.66), (4.67).
+#[inline(always)]
+fn weighting(b: Lanes, c: f64, e: Lanes, sh: Lanes, x: Lanes) -> Lanes {
+    cosine_shape(b, c, e, x + sh) / cosine_shape(b, c, e, sh) // (4.64), (4.66), (4.67)
+}
+
+/// `inputs::prepare` (docs/inputs-and-limits.md#order), (4.E1)-(4.E8).
+#[inline(always)]
+pub(super) fn prepare(m: &Model, x: &Inputs) -> Point {
+    let p = &m.p;
+    let fz_raw = x.fz.max(0.0);
+    let vx = x.vx;
+    let mut kappa = x.kappa;
+    let mut alpha = x.alpha;
+    let mut gamma = x.gamma;
+    let mut phit = x.phit;
+    let mut pressure = x.p;
+    let mut fz = fz_raw;
+    let mut fz_floor = fz_raw;
+    let mut ws = Lanes::splat(1.0);
+    let tan_alpha_in = tan(x.alpha);
+    if m.opts.limits {
+        let turning = phit.ne(0.0);
+        if turning.any() {
+            phit = turning.select(phit * cos(x.alpha), phit); // docs/inputs-and-limits.md#order
+        }
+        let low = vx.abs().le(p.VXLOW);
+        if low.any() {
+            ws = low.select(0.5 * (1.0 - cos(PI * vx / p.VXLOW)), ws); // docs/inputs-and-limits.md#low-speed
+            let r = vx.abs() / p.VXLOW;
+            kappa = low.select(kappa * r, kappa);
+            phit = low.select(phit * r, phit);
+        }
+        phit = vx.lt(0.0).select(-phit, phit);
+        let slip_speed = vx.abs() + (vx * tan_alpha_in).abs();
+        alpha = slip_speed
+            .lt(p.VXLOW)
+            .select(alpha * (slip_speed / p.VXLOW), alpha);
+        alpha = alpha.clamp(p.ALPMIN, p.ALPMAX);
+        gamma = gamma.clamp(p.CAMMIN, p.CAMMAX);
+        fz = fz_raw.min(p.FZMAX);
+        fz_floor = fz_raw.gt(0.0).select(fz.max(p.FZMIN), 0.0);
+        pressure = pressure.clamp(p.PRESMIN, p.PRESMAX);
+    }
+    let kappa_out = kappa;
+    if m.opts.limits {
+        kappa = kappa.clamp(p.KPUMIN, p.KPUMAX);
+    }
+
+    let fz0_adapted = p.LFZO * p.FNOMIN; // (4.E1)
+    let dfz = (fz - fz0_adapted) / fz0_adapted; // (4.E2a)
+    let dpi = (pressure - p.NOMPRES) / p.NOMPRES; // (4.E2b)
+    let clipped = alpha.ne(x.alpha);
+    let tan_alpha = if clipped.any() {
+        clipped.select(tan(alpha), tan_alpha_in)
+    } else {
+        tan_alpha_in
+    };
+    let (ply, con) = m
+        .ply
+        .map_or((0.0, 0.0), |e| (e.eq.alpha_ply, e.eq.gamma_con));
+    let alpha_s = match m.opts.slip_angle {
+        SlipAngleInput::Angle => alpha + ply * vx.sgn(), // (4.118)
+        SlipAngleInput::Tangent if m.forms.book_reverse => (tan_alpha + ply) * vx.sgn(), // (4.E3), (4.118)
+        SlipAngleInput::Tangent => tan_alpha * vx.sgn() + ply, // docs/mf-tyre-forms.md#reverse
+    };
+    let (gamma_s, gamma_shift) = match m.opts.camber {
+        CamberInput::Angle => (gamma, gamma + con),
+        CamberInput::Sine => (sin(gamma), sin(gamma + con)), // (4.E4), (4.119)
+    };
+    // docs/errata.md#eq-4e3
+    let vsx = -kappa * vx.abs();
+    let vsy = tan_alpha * vx.abs();
+    let vs = (vsx * vsx + vsy * vsy).sqrt();
+    let vc = (vx * vx + vsy * vsy).sqrt();
+    let f = &m.forms;
+    let cos_prime_alpha = vx / (vc + f.eps_v * vc.sgn_plus()); // (4.E6), (4.E6a)
+    let lmuv = if f.use_lmuv { p.LMUV } else { 0.0 }; // docs/mf-tyre-forms.md#lambda-muv
+    let lmux_star = p.LMUX / (1.0 + lmuv * vs / p.LONGVL); // (4.E7)
+    let lmuy_star = p.LMUY / (1.0 + lmuv * vs / p.LONGVL); // (4.E7)
+    let degressive = |l: Lanes| f.a_mu * l / (1.0 + (f.a_mu - 1.0) * l); // (4.E8)
+    Point {
+        fz_raw,
+        fz,
+        fz_floor,
+        kappa_in: x.kappa,
+        kappa_out,
+        kappa,
+        gamma,
+        phit,
+        vx,
+        p: pressure,
+        ws,
+        fz0_adapted,
+        dfz,
+        dpi,
+        alpha_s,
+        gamma_s,
+        gamma_shift,
+        cos_prime_alpha,
+        lmux_star,
+        lmuy_star,
+        lmux_prime: degressive(lmux_star),
+        lmuy_prime: degressive(lmuy_star),
+    }
+}
+
+/// The pressure-corrected vertical stiffness of `vertical::pressure_stiffness` [N/m].
+#[inline(always)]
+pub(super) fn pressure_stiffness(m: &Model, pt: &Point) -> Lanes {
+    m.p.VERTICAL_STIFFNESS * (1.0 + m.p.PFZ1 * pt.dpi)
+}
+
+/// `rolling_radius::free_radius` [m].
+#[inline(always)]
+fn free_radius(m: &Model, omega: Lanes) -> Lanes {
+    let p = &m.p;
+    let w = omega * p.UNLOADED_RADIUS / p.LONGVL;
+    p.UNLOADED_RADIUS * (p.Q_RE0 + p.Q_V1 * w * w)
+}
+
+/// `rolling_radius::rolling_radius` (docs/outputs.md#rolling-radius): each lane iterates until its own R_e has
+/// converged, and stays put while the others go on, so that it takes the steps of the scalar path.
+#[inline(always)]
+pub(super) fn rolling_radius(
+    m: &Model,
+    pt: &Point,
+    cz: Lanes,
+    omega: Option<Lanes>,
+) -> (Lanes, Lanes) {
+    let p = &m.p;
+    let fz_n = pt.fz_raw / p.FNOMIN;
+    let compression = (p.FNOMIN / cz) * (p.DREFF * atan(p.BREFF * fz_n) + p.FREFF * fz_n);
+    let re_of = |w: Lanes| free_radius(m, w) - compression;
+    if let Some(w) = omega {
+        return (w, re_of(w));
+    }
+    let mut re = Lanes::splat(0.965 * p.UNLOADED_RADIUS);
+    let mut re_prev = Lanes::splat(p.UNLOADED_RADIUS);
+    let rolling_speed = (1.0 + pt.kappa_in * pt.vx.sgn()) * pt.vx;
+    let mut w = rolling_speed / re;
+    for _ in 0..rolling_radius::RE_MAX_ITER {
+        let going = !(re_prev - re).abs().le(rolling_radius::RE_TOL);
+        if !going.any() {
+            break;
+        }
+        re_prev = going.select(re, re_prev);
+        w = going.select(rolling_speed / re, w);
+        re = going.select(re_of(w), re);
+    }
+    (w, re)
+}
+
+/// `longitudinal::PureLongitudinal` over lanes.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct PureLongitudinal {
+    pub fx0: Lanes,
+    pub mux: Lanes,
+    pub kxk: Lanes,
+}
+
+/// `longitudinal::pure`, (4.E9)-(4.E18).
+#[inline(always)]
+pub(super) fn longitudinal_pure(m: &Model, pt: &Point) -> PureLongitudinal {
+    let p = &m.p;
+    let (fz, dfz, dpi) = (pt.fz, pt.dfz, pt.dpi);
+    let cx = p.PCX1 * p.LCX; // (4.E11)
+    let mux = fz.eq(0.0).select(
+        0.0, // docs/inputs-and-limits.md#zero-load
+        (p.PDX1 + p.PDX2 * dfz)
+            * (1.0 + p.PPX3 * dpi + p.PPX4 * dpi * dpi)
+            * (1.0 - p.PDX3 * pt.gamma * pt.gamma)
+            * pt.lmux_star, // (4.E13), docs/mf-tyre-forms.md#camber-symbol
+    );
+    let dx = mux * fz; // (4.E12)
+    let kxk = fz
+        * (p.PKX1 + p.PKX2 * dfz)
+        * exp(p.PKX3 * dfz)
+        * (1.0 + p.PPX1 * dpi + p.PPX2 * dpi * dpi)
+        * p.LKX; // (4.E15)
+    let bx = kxk / (cx * dx + EPS * dx.sgn_plus()); // (4.E16), docs/inputs-and-limits.md#epsilon
+    let shx = (p.PHX1 + p.PHX2 * dfz) * p.LHX * pt.ws; // (4.E17), docs/inputs-and-limits.md#low-speed
+    let svx = fz * (p.PVX1 + p.PVX2 * dfz) * p.LVX * pt.lmux_prime * pt.ws; // (4.E18)
+    let kappa_x = pt.kappa + shx; // (4.E10)
+    let mut ex =
+        (p.PEX1 + p.PEX2 * dfz + p.PEX3 * dfz * dfz) * (1.0 - p.PEX4 * kappa_x.sgn()) * p.LEX; // (4.E14)
+    if m.opts.limits {
+        ex = ex.min(1.0); // (4.E14), docs/mf-tyre-forms.md#agree
+    }
+    let mut fx0 = sine(bx, cx, dx, ex, kappa_x) + svx; // (4.E9)
+    if !m.forms.book_reverse {
+        fx0 = pt.vx.lt(0.0).select(-fx0, fx0); // docs/mf-tyre-forms.md#reverse
+    }
+    PureLongitudinal { fx0, mux, kxk }
+}
+
+/// `longitudinal::g_x_alpha`, (4.E51)-(4.E57).
+#[inline(always)]
+pub(super) fn g_x_alpha(m: &Model, pt: &Point) -> Lanes {
+    let p = &m.p;
+    let c = p.RCX1; // (4.E55)
+    let mut e = p.REX1 + p.REX2 * pt.dfz; // (4.E56)
+    if m.opts.limits {
+        e = e.min(1.0); // (4.E56)
+    }
+    let shxa = Lanes::splat(p.RHX1); // (4.E57)
+    let b = (p.RBX1 + p.RBX3 * pt.gamma_s * pt.gamma_s) * cos_atan(p.RBX2 * pt.kappa) * p.LXAL; // (4.E54)
+    weighting(b, c, e, shxa, pt.alpha_s) // (4.E51)-(4.E53)
+}
+
+/// `lateral::PureLateral` over lanes.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct PureLateral {
+    pub fy0: Lanes,
+    pub muy: Lanes,
+    pub kya: Lanes,
+    pub by: Lanes,
+    pub cy: f64,
+    pub shy: Lanes,
+    pub svy: Lanes,
+}
+
+/// `lateral::cornering_stiffness` with zeta_3 = 1, (4.E25).
+#[inline(always)]
+fn cornering_stiffness(m: &Model, pt: &Point, gamma_s: Lanes) -> Lanes {
+    let p = &m.p;
+    let (fz0a, dpi) = (pt.fz0_adapted, pt.dpi);
+    p.PKY1
+        * fz0a
+        * (1.0 + p.PPY1 * dpi)
+        * (1.0 - p.PKY3 * gamma_s.abs())
+        * sin(p.PKY4
+            * atan((pt.fz / fz0a) / ((p.PKY2 + p.PKY5 * gamma_s * gamma_s) * (1.0 + p.PPY2 * dpi))))
+        * p.LKY // (4.E25)
+}
+
+/// `lateral::camber_stiffness` of MF 6.1, (4.E30).
+#[inline(always)]
+fn camber_stiffness(m: &Model, pt: &Point) -> Lanes {
+    let p = &m.p;
+    pt.fz * (p.PKY6 + p.PKY7 * pt.dfz) * (1.0 + p.PPY5 * pt.dpi) * p.LKYC // (4.E30)
+}
+
+/// `lateral::pure` without turn slip, (4.E19)-(4.E30), at the actual camber or with gamma* = 0 (`flat`).
+#[inline(always)]
+pub(super) fn lateral_pure(m: &Model, pt: &Point, flat: bool) -> PureLateral {
+    let p = &m.p;
+    let (fz, dfz, dpi) = (pt.fz, pt.dfz, pt.dpi);
+    let (gamma_s, gamma_shift) = if flat {
+        (Lanes::splat(0.0), Lanes::splat(0.0))
+    } else {
+        (pt.gamma_s, pt.gamma_shift)
+    };
+    let g2 = gamma_s * gamma_s;
+    let kya = cornering_stiffness(m, pt, gamma_s);
+    let svyg = fz * (p.PVY3 + p.PVY4 * dfz) * gamma_shift * p.LKYC * pt.lmuy_prime; // (4.E28), (4.119)
+    let kya_prime = kya + EPS * kya.sgn_plus(); // (4.E39)
+    let zeta4 = 1.0 - 0.0 * svyg / kya_prime; // (4.84) with S_Hy_phi = 0, zeta_0 = 1
+    let camber_shift = (camber_stiffness(m, pt) * gamma_shift - svyg) / kya_prime; // (4.E27), docs/errata.md#eq-4e27
+    let dsvy = m.ply.map_or(Lanes::splat(0.0), |e| {
+        fz * ((e.pvy1 + e.pvy2 * dfz) - (p.PVY3 + p.PVY4 * dfz) * e.eq.gamma_con)
+    }); // (4.120), (4.121)
+        // (4.E27), (4.81), (4.121), docs/inputs-and-limits.md#low-speed
+    let shy =
+        ((p.PHY1 + p.PHY2 * dfz) * p.LHY + camber_shift + zeta4 - 1.0 - dsvy / kya_prime) * pt.ws;
+    let svy = (fz * (p.PVY1 + p.PVY2 * dfz) * p.LVY * pt.lmuy_prime + svyg + dsvy) * pt.ws; // (4.E29), (4.120)
+    let alpha_y = pt.alpha_s + shy; // (4.E20)
+    let cy = p.PCY1 * p.LCY; // (4.E21)
+    let muy = (p.PDY1 + p.PDY2 * dfz)
+        * (1.0 + p.PPY3 * dpi + p.PPY4 * dpi * dpi)
+        * (1.0 - p.PDY3 * g2)
+        * pt.lmuy_star; // (4.E23)
+    let dy = muy * fz; // (4.E22)
+    let mut ey = (p.PEY1 + p.PEY2 * dfz)
+        * (1.0 + p.PEY5 * g2 - (p.PEY3 + p.PEY4 * gamma_s) * alpha_y.sgn_plus())
+        * p.LEY; // (4.E24)
+    if m.opts.limits {
+        ey = ey.min(1.0); // (4.E24)
+    }
+    let by = kya / (cy * dy + EPS * dy.sgn_plus()); // (4.E26)
+    let mut fy0 = sine(by, cy, dy, ey, alpha_y) + svy; // (4.E19)
+    if m.opts.slip_angle == SlipAngleInput::Tangent && !m.forms.book_reverse {
+        fy0 = pt.vx.lt(0.0).select(-fy0, fy0); // docs/mf-tyre-forms.md#reverse
+    }
+    let muy = fz.eq(0.0).select(0.0, muy); // docs/inputs-and-limits.md#zero-load
+    PureLateral {
+        fy0,
+        muy,
+        kya,
+        by,
+        cy,
+        shy,
+        svy,
+    }
+}
+
+/// `lateral::g_y_kappa`, (4.E59)-(4.E65).
+#[inline(always)]
+pub(super) fn g_y_kappa(m: &Model, pt: &Point, gamma_s: Lanes) -> Lanes {
+    let p = &m.p;
+    let c = p.RCY1; // (4.E63)
+    let mut e = p.REY1 + p.REY2 * pt.dfz; // (4.E64)
+    if m.opts.limits {
+        e = e.min(1.0); // (4.E64)
+    }
+    let shyk = p.RHY1 + p.RHY2 * pt.dfz; // (4.E65)
+    let b =
+        (p.RBY1 + p.RBY4 * gamma_s * gamma_s) * cos_atan(p.RBY2 * (pt.alpha_s - p.RBY3)) * p.LYKA; // (4.E62)
+    weighting(b, c, e, shyk, pt.kappa) // (4.E59)-(4.E61)
+}
+
+/// `lateral::s_vy_kappa` without turn slip, (4.E66), (4.E67).
+#[inline(always)]
+pub(super) fn s_vy_kappa(m: &Model, pt: &Point, muy: Lanes) -> Lanes {
+    let p = &m.p;
+    let dvyk = muy
+        * pt.fz
+        * (p.RVY1 + p.RVY2 * pt.dfz + p.RVY3 * pt.gamma_s)
+        * cos_atan(p.RVY4 * pt.alpha_s); // (4.E67)
+    dvyk * sin(p.RVY5 * atan(p.RVY6 * pt.kappa)) * p.LVYKA * pt.ws // (4.E66), docs/errata.md#eq-4e66
+}
+
+/// `aligning::Aligning` over lanes.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Aligning {
+    pub mz: Lanes,
+    pub t: Lanes,
+    pub mzr: Lanes,
+}
+
+/// `aligning::combined` without turn slip, (4.E33)-(4.E47) and (4.E71)-(4.E78).
+#[inline(always)]
+pub(super) fn aligning(
+    m: &Model,
+    pt: &Point,
+    fy0: &PureLateral,
+    fy_prime: Lanes,
+    kxk: Lanes,
+    fx: Lanes,
+    fy: Lanes,
+) -> Aligning {
+    let p = &m.p;
+    let forms = &m.forms;
+    let (dfz, dpi, gs) = (pt.dfz, pt.dpi, pt.gamma_s);
+    let kya_prime = fy0.kya + EPS * fy0.kya.sgn_plus(); // (4.E39)
+    let sht = p.QHZ1 + p.QHZ2 * dfz + (p.QHZ3 + p.QHZ4 * dfz) * gs; // (4.E35)
+    let shf = fy0.shy + fy0.svy / kya_prime; // (4.E38)
+    let alpha_r = pt.alpha_s + shf; // (4.E37)
+    let alpha_t = pt.alpha_s + sht; // (4.E34)
+
+    let dt0 = pt.fz_floor
+        * (p.UNLOADED_RADIUS / pt.fz0_adapted)
+        * (p.QDZ1 + p.QDZ2 * dfz)
+        * (1.0 - p.PPZ1 * dpi)
+        * p.LTR; // (4.E42)
+    let dt = if forms.book_dt {
+        dt0 * pt.vx.sgn() * (1.0 + p.QDZ3 * gs.abs() + p.QDZ4 * gs * gs) // (4.E42), (4.E43)
+    } else {
+        dt0 * (1.0 + p.QDZ3 * pt.gamma + p.QDZ4 * pt.gamma * pt.gamma) // docs/mf-tyre-forms.md#dt-camber
+    };
+    let bt_load = p.QBZ1 + p.QBZ2 * dfz + p.QBZ3 * dfz * dfz;
+    let bt = if forms.book_bt {
+        bt_load * (1.0 + p.QBZ5 * gs.abs() + p.QBZ6 * gs * gs) * p.LKY / pt.lmuy_prime
+    // (4.E40)
+    } else {
+        // docs/mf-tyre-forms.md#bt-camber
+        bt_load * (1.0 + p.QBZ4 * pt.gamma + p.QBZ5 * pt.gamma.abs()) * p.LKY / pt.lmuy_star
+    };
+    let ct = p.QCZ1; // (4.E41)
+    let mut et = (p.QEZ1 + p.QEZ2 * dfz + p.QEZ3 * dfz * dfz)
+        * (1.0 + (p.QEZ4 + p.QEZ5 * gs) * FRAC_2_PI * atan(bt * ct * alpha_t)); // (4.E44)
+    if m.opts.limits {
+        et = et.min(1.0); // (4.E44)
+    }
+    let br = p.QBZ9 * p.LKY / pt.lmuy_star + p.QBZ10 * fy0.by * fy0.cy; // (4.E45)
+    let dr_cos = if forms.dr_cos_prime {
+        pt.cos_prime_alpha
+    } else {
+        cos(pt.alpha_s)
+    }; // docs/mf-tyre-forms.md#dr-cos
+    let dr = pt.fz_floor
+        * p.UNLOADED_RADIUS
+        * ((p.QDZ6 + p.QDZ7 * dfz) * p.LRES
+            + ((p.QDZ8 + p.QDZ9 * dfz) * (1.0 + p.PPZ2 * dpi)
+                + (p.QDZ10 + p.QDZ11 * dfz) * pt.gamma_shift.abs())
+                * pt.gamma_shift
+                * p.LKZC)
+        * pt.lmuy_star
+        * pt.vx.sgn()
+        * dr_cos
+        + 1.0
+        - 1.0; // (4.E47) with zeta_8 = 1, docs/errata.md#eq-4e47
+
+    let ratio = kxk / kya_prime;
+    let kappa_term = ratio * ratio * pt.kappa * pt.kappa;
+    let (alpha_t_eq, alpha_r_eq) = if forms.book_alpha_eq {
+        (
+            (alpha_t * alpha_t + kappa_term).sqrt() * alpha_t.sgn(), // (4.E77), docs/errata.md#eq-4e77
+            (alpha_r * alpha_r + kappa_term).sqrt() * alpha_r.sgn(), // (4.E78)
+        )
+    } else {
+        // docs/mf-tyre-forms.md#alpha-eq
+        let eq = |a: Lanes| {
+            let ta = tan(a);
+            atan((ta * ta + kappa_term).sqrt()) * a.sgn()
+        };
+        (eq(alpha_t), eq(alpha_r))
+    };
+    let s = if forms.book_s {
+        p.UNLOADED_RADIUS
+            * (p.SSZ1 + p.SSZ2 * (fy / pt.fz0_adapted) + (p.SSZ3 + p.SSZ4 * dfz) * gs)
+            * p.LS // (4.E76)
+    } else {
+        // docs/mf-tyre-forms.md#s-arm
+        p.UNLOADED_RADIUS
+            * (p.SSZ1 + p.SSZ2 * (fy / p.FNOMIN) + (p.SSZ3 + p.SSZ4 * dfz) * pt.gamma)
+            * p.LS
+    };
+    // (4.E75) with C_r = zeta_7 = 1, docs/mf-tyre-forms.md#mzr-cos
+    let shape = cos_atan(br * alpha_r_eq);
+    let mzr = if forms.mzr_cos_prime {
+        dr * shape * pt.cos_prime_alpha * pt.ws
+    } else {
+        dr * shape * pt.ws
+    };
+    let trail_scale = if forms.trail_lfzo { p.LFZO } else { 1.0 }; // docs/mf-tyre-forms.md#trail-lfzo
+    let t = dt * cosine_shape(bt, ct, et, alpha_t_eq) * pt.cos_prime_alpha * trail_scale * pt.ws; // (4.E73)
+    let mz = -t * fy_prime + mzr + s * fx; // (4.E71), (4.E72)
+    Aligning { mz, t, mzr }
+}
+
+/// `overturning::mx`, (4.E69), docs/mf-tyre-forms.md#mx.
+#[inline(always)]
+pub(super) fn mx(m: &Model, pt: &Point, fy: Lanes) -> Lanes {
+    let p = &m.p;
+    let book = m.forms.book_mx;
+    let fz = if book {
+        pt.fz
+    } else {
+        let r = pt.fz / p.FZMIN;
+        pt.fz.ge(p.FZMIN).select(pt.fz, pt.fz * (r * r))
+    };
+    let g = pt.gamma;
+    let fz_n = fz / p.FNOMIN;
+    let fy_n = fy / p.FNOMIN;
+    let q6 = p.QSX6 * fz_n;
+    let mut bracket = p.QSX1 * p.LVMX - p.QSX2 * g * (1.0 + p.PPMX1 * pt.dpi)
+        + p.QSX3 * fy_n
+        + p.QSX4 * cos(p.QSX5 * atan(q6 * q6)) * sin(p.QSX7 * g + p.QSX8 * atan(p.QSX9 * fy_n))
+        + p.QSX10 * atan(p.QSX11 * fz_n) * g; // (4.E69)
+    if book {
+        return p.UNLOADED_RADIUS * fz * bracket * p.LMX; // (4.E69)
+    }
+    bracket = bracket - p.QSX12 * g * g.abs();
+    p.UNLOADED_RADIUS * fz * p.LMX * bracket
+        + p.UNLOADED_RADIUS * fy * p.LMX * (p.QSX13 + p.QSX14 * g.abs())
+}
+
+/// `rolling::my` of MF 6.1, (4.E70), docs/mf-tyre-forms.md#my.
+#[inline(always)]
+pub(super) fn my(m: &Model, pt: &Point, fx: Lanes) -> Lanes {
+    let p = &m.p;
+    let fz0 = p.FNOMIN;
+    let v = pt.vx / p.LONGVL;
+    let book = m.forms.book_my;
+    let fz = if book {
+        pt.fz
+    } else {
+        pt.fz_raw
+            .ge(p.FZMIN)
+            .select(pt.fz_raw, pt.fz_raw * pt.fz_raw / p.FZMIN)
+    };
+    let v2 = v * v;
+    let speed_terms = p.QSY1 + p.QSY2 * fx / fz0 + p.QSY3 * v.abs() + p.QSY4 * (v2 * v2);
+    let mut my = -p.UNLOADED_RADIUS
+        * fz0
+        * p.LMY
+        * (speed_terms + (p.QSY5 + p.QSY6 * fz / fz0) * pt.gamma * pt.gamma)
+        * pow(fz / fz0, p.QSY7)
+        * pow(pt.p / p.NOMPRES, p.QSY8); // (4.E70)
+    if book {
+        return my;
+    }
+    my = pt.vx.lt(0.0).select(-my, my);
+    let speed = pt.vx.abs();
+    let high = p.VXLOW / speed - 1.0;
+    let low = -1.0 - p.VXLOW - high; // docs/mf-tyre-forms.md#my
+    let band = pt.kappa_in.ge(low).and(pt.kappa_in.le(high));
+    if band.any() {
+        my = band.select(
+            my * sin(FRAC_PI_2 * (1.0 + pt.kappa_in) * speed / p.VXLOW),
+            my,
+        );
+    }
+    my = pt.kappa_in.lt(low).and(!band).select(-my, my);
+    speed.eq(0.0).select(0.0, my)
+}
+
+/// `vertical::deflection`, the MF 6.1 load model (4.E68) inverted (docs/outputs.md#vertical-61): (rho_z, R_l,
+/// C_z).
+#[inline(always)]
+pub(super) fn deflection(
+    m: &Model,
+    pt: &Point,
+    omega: Lanes,
+    fx: Lanes,
+    fy: Lanes,
+) -> (Lanes, Lanes, Lanes) {
+    let p = &m.p;
+    let r0 = p.UNLOADED_RADIUS;
+    let fz0 = p.FNOMIN;
+    let qfz1 = if m.forms.fz_camber_term {
+        m.qfz1 + p.Q_FZ3 * pt.gamma * pt.gamma
+    } else {
+        Lanes::splat(m.qfz1)
+    }; // (4.E68), docs/mf-tyre-forms.md#fz-camber
+    let cx = p.Q_FCX * fx / fz0;
+    let cy = p.Q_FCY * fy / fz0;
+    let speed_force = (1.0 + p.Q_V2 * (r0 / p.LONGVL) * omega.abs() - cx * cx - cy * cy)
+        * (1.0 + p.PFZ1 * pt.dpi)
+        * fz0; // (4.E68)
+    let target = pt.fz_floor;
+    let x = if p.Q_FZ2 == 0.0 {
+        target / (speed_force * qfz1)
+    } else {
+        (-qfz1 + (qfz1 * qfz1 + 4.0 * p.Q_FZ2 * target / speed_force).sqrt()) / (2.0 * p.Q_FZ2)
+    };
+    let rho = target.eq(0.0).select(RHO_AT_ZERO_LOAD, (x * r0).max(0.0));
+    let rl = (free_radius(m, omega) - rho).max(0.0);
+    (rho, rl, target / rho)
+}
+
+/// `contact_patch::contact_patch` of MF 6.1 (docs/outputs.md#contact-patch): (2a, 2b).
+#[inline(always)]
+pub(super) fn contact_patch(m: &Model, pt: &Point, cz: Lanes) -> (Lanes, Lanes) {
+    let p = &m.p;
+    let r0 = p.UNLOADED_RADIUS;
+    let bottom = r0 - p.RIM_RADIUS - p.BOTTOM_OFFST;
+    let fz = (r0 - pt.fz_raw / cz)
+        .lt(p.RIM_RADIUS + p.BOTTOM_OFFST)
+        .select(bottom * cz, pt.fz_raw);
+    let q = fz / (cz * r0);
+    let a = r0 * (p.Q_RA2 * q + p.Q_RA1 * q.sqrt());
+    let b = p.WIDTH * (p.Q_RB2 * q + p.Q_RB1 * cbrt(q));
+    (2.0 * a, 2.0 * b)
+}
+
+/// `carcass::stiffness` (docs/outputs.md#carcass): (C_x, C_y).
+#[inline(always)]
+pub(super) fn carcass_stiffness(m: &Model, pt: &Point) -> (Lanes, Lanes) {
+    let p = &m.p;
+    let (dfz, dpi) = (pt.dfz, pt.dpi);
+    let cx = p.LONGITUDINAL_STIFFNESS
+        * (1.0 + p.PCFX1 * dfz + p.PCFX2 * dfz * dfz)
+        * (1.0 + p.PCFX3 * dpi);
+    let cy =
+        p.LATERAL_STIFFNESS * (1.0 + p.PCFY1 * dfz + p.PCFY2 * dfz * dfz) * (1.0 + p.PCFY3 * dpi);
+    (cx, cy)
+}
+
+/// Whether every lane of `pt` has gamma* = 0 and a zero camber shift, where F_y0 at gamma* = 0 is F_y0.
+#[inline(always)]
+pub(super) fn upright(pt: &Point) -> Mask {
+    pt.gamma_s.eq(0.0).and(pt.gamma_shift.eq(0.0))
+}

@@ -1,0 +1,232 @@
+//! The kernel against the scalar reference path (`Model::evaluate`): random operating points, with zero,
+//! negative and huge loads, standstill, backward and low speeds, huge slips and points that are no operating
+//! points, for every option set the kernel covers, on the two property files of the reference tests.
+
+use super::super::variant::{CamberInput, Formulation, PlyConicity, SlipAngleInput, Variant};
+use super::super::{BatchInput, Input, Model, Options, OUTPUT_NAMES};
+use super::{covers, evaluate_rows};
+use crate::params::Params;
+use crate::tir::parse_tir;
+
+/// Relative tolerance of every kernel output against the scalar path (docs/simd.md#agreement).
+const REL: f64 = 1e-13;
+/// The same where the polynomials in df_z and dp_i are extrapolated far beyond the file's ranges, without limit
+/// checks (docs/simd.md#agreement).
+const REL_FAR: f64 = 1e-9;
+
+/// The property files of the MFeval reference tests.
+fn files() -> Vec<(&'static str, Params)> {
+    [
+        (
+            "MagicFormula61_Parameters.tir",
+            include_str!("../../../../../tests/data/MagicFormula61_Parameters.tir"),
+        ),
+        (
+            "PacejkaBook_App3_205_60R15.tir",
+            include_str!("../../../../../tests/data/PacejkaBook_App3_205_60R15.tir"),
+        ),
+    ]
+    .into_iter()
+    .map(|(name, text)| {
+        (
+            name,
+            parse_tir(text, name).expect("reference file parses").params,
+        )
+    })
+    .collect()
+}
+
+/// Every option set the kernel covers: both variants, both input forms, limits on and off, every ply-steer and
+/// conicity form (MF 6.1, no turn slip).
+fn covered_options() -> Vec<Options> {
+    let mut all = Vec::new();
+    for variant in [Variant::MfTyre, Variant::Book] {
+        for slip_angle in [SlipAngleInput::Angle, SlipAngleInput::Tangent] {
+            for camber in [CamberInput::Angle, CamberInput::Sine] {
+                for limits in [true, false] {
+                    for ply_conicity in [
+                        PlyConicity::AsFitted,
+                        PlyConicity::Effective,
+                        PlyConicity::EffectiveMirrored,
+                    ] {
+                        all.push(Options {
+                            variant,
+                            slip_angle,
+                            camber,
+                            limits,
+                            turn_slip: false,
+                            formulation: Formulation::Mf61,
+                            ply_conicity,
+                        });
+                    }
+                }
+            }
+        }
+    }
+    all
+}
+
+/// A small xorshift generator, so the points are the same on every run.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
+    }
+
+    /// One of `values`, or (with probability `p_typical`) uniform in `typical`.
+    fn pick(&mut self, p_typical: f64, typical: (f64, f64), values: &[f64]) -> f64 {
+        if self.uniform(0.0, 1.0) < p_typical {
+            self.uniform(typical.0, typical.1)
+        } else {
+            values[(self.next() % values.len() as u64) as usize]
+        }
+    }
+}
+
+/// `n` operating points of every kind, as columns (fz, kappa, alpha, gamma, phit, vx, p, omega).
+fn points(p: &Params, n: usize, rng: &mut Rng) -> [Vec<f64>; 8] {
+    let f0 = p.FNOMIN;
+    let mut c: [Vec<f64>; 8] = Default::default();
+    for _ in 0..n {
+        let row = [
+            rng.pick(
+                0.8,
+                (0.0, 2.5 * f0),
+                &[0.0, -100.0, 1e-3, 1e6, 5.0 * f0, p.FZMIN, p.FZMAX],
+            ),
+            rng.pick(0.7, (-0.4, 0.4), &[0.0, -1.0, 1.0, -25.0, 80.0, 1e-9]),
+            rng.pick(
+                0.7,
+                (-0.5, 0.5),
+                &[
+                    0.0,
+                    1.5,
+                    -1.57,
+                    std::f64::consts::FRAC_PI_2 - 3e-8,
+                    7.0,
+                    -40.0,
+                    1e-9,
+                ],
+            ),
+            rng.pick(0.7, (-0.1, 0.1), &[0.0, 0.5, -0.6, 1e-9]),
+            rng.pick(0.3, (-1.0, 1.0), &[0.0]),
+            rng.pick(
+                0.6,
+                (0.0, 40.0),
+                &[0.0, -10.0, -0.5, 0.3, p.VXLOW, -p.VXLOW, 1e-9, 300.0],
+            ),
+            rng.pick(
+                0.7,
+                (0.6 * p.NOMPRES, 1.4 * p.NOMPRES),
+                &[p.NOMPRES, 0.0, -1e5, 1e7],
+            ),
+            rng.pick(0.7, (-50.0, 150.0), &[0.0, -400.0, 1e4]),
+        ];
+        for (col, v) in c.iter_mut().zip(row) {
+            col.push(v);
+        }
+    }
+    // Some points that are no operating points: one input NaN or infinite.
+    for i in (0..n).step_by(37) {
+        let k = (rng.next() % 8) as usize;
+        c[k][i] = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY][i % 3];
+    }
+    c
+}
+
+fn batch<'a>(c: &'a [Vec<f64>; 8], omega: bool) -> BatchInput<'a> {
+    BatchInput {
+        fz: &c[0],
+        kappa: &c[1],
+        alpha: &c[2],
+        gamma: &c[3],
+        phit: &c[4],
+        vx: &c[5],
+        p: &c[6],
+        omega: omega.then_some(&c[7][..]),
+    }
+}
+
+/// The physical scale of output `name` at a point of load `fz` [N] on a tyre of `p`: the absolute floor of the
+/// comparison is a hundredth of it (so that a force near zero is compared to 1e-15 of the load).
+fn scale(name: &str, p: &Params, fz: f64) -> f64 {
+    let load = fz.abs().max(p.FNOMIN);
+    match name {
+        "fx" | "fy" | "fz" => load,
+        "mx" | "my" | "mz" | "mzr" => load * p.UNLOADED_RADIUS,
+        "re" | "rho" | "two_a" | "t" | "rl" | "two_b" | "sigmax" | "sigmay" => p.UNLOADED_RADIUS,
+        "p" => p.NOMPRES,
+        "omega" => p.LONGVL / p.UNLOADED_RADIUS,
+        "cx" | "cy" | "cz" => p.VERTICAL_STIFFNESS,
+        "kya" | "kxk" => 10.0 * load,
+        _ => 1.0,
+    }
+}
+
+/// |kernel - scalar| / (|scalar| + floor), 0 when both are the same NaN or infinity, infinite when only one is.
+fn deviation(k: f64, s: f64, floor: f64) -> f64 {
+    if !k.is_finite() || !s.is_finite() {
+        let same = k.is_nan() && s.is_nan() || k == s;
+        return if same { 0.0 } else { f64::INFINITY };
+    }
+    (k - s).abs() / (s.abs() + floor)
+}
+
+#[test]
+fn kernel_matches_the_scalar_path_for_every_covered_option() {
+    let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+    let n = 403; // not a multiple of the lane count: the last chunk is padded
+    let mut worst = [(0.0f64, String::new()), (0.0f64, String::new())];
+    for (file, params) in files() {
+        for opts in covered_options() {
+            let model = Model::new(params.clone(), opts).expect("reference parameters are usable");
+            assert!(covers(&model), "{opts:?}");
+            for given_omega in [false, true] {
+                let c = points(&params, n, &mut rng);
+                let inputs = batch(&c, given_omega);
+                let mut out = vec![[0.0; OUTPUT_NAMES.len()]; n];
+                evaluate_rows(&model, &inputs, 0, &mut out);
+                for (i, row) in out.iter().enumerate() {
+                    let input = Input {
+                        fz: c[0][i],
+                        kappa: c[1][i],
+                        alpha: c[2][i],
+                        gamma: c[3][i],
+                        phit: c[4][i],
+                        vx: c[5][i],
+                        p: c[6][i],
+                        omega: given_omega.then_some(c[7][i]),
+                    };
+                    let reference = model.evaluate(&input).to_array();
+                    let pressures = 0.5 * params.NOMPRES..=2.0 * params.NOMPRES;
+                    let far = !opts.limits
+                        && (input.fz.abs() > 3.0 * params.FNOMIN || !pressures.contains(&input.p));
+                    for (j, (&k, &s)) in row.iter().zip(&reference).enumerate() {
+                        let name = OUTPUT_NAMES[j];
+                        let err = deviation(k, s, 1e-2 * scale(name, &params, input.fz));
+                        let w = &mut worst[usize::from(far)];
+                        if err > w.0 {
+                            *w = (
+                                err,
+                                format!(
+                                    "{name}, {file}, {opts:?}, {input:?}: kernel {k}, scalar {s}"
+                                ),
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let [(near, at_near), (far, at_far)] = worst;
+    assert!(near <= REL, "{near:e} at {at_near}");
+    assert!(far <= REL_FAR, "{far:e} at {at_far}");
+}
