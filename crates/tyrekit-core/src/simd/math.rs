@@ -54,32 +54,37 @@ fn with_sign(magnitude: f64, sign: f64) -> f64 {
     magnitude.copysign(sign)
 }
 
-const ATAN_P: [f64; 5] = [
-    -8.750608600031904122785E-1,
-    -1.615753718733365076637E1,
-    -7.500855792314704667340E1,
-    -1.228866684490136173410E2,
-    -6.485021904942025371773E1,
+/// g(z) = (arctan(sqrt z)/sqrt z - 1)/z on 0 <= z <= tan^2(pi/8), highest power first: the interpolating
+/// polynomial at 12 Chebyshev nodes, worked out in 60-digit arithmetic (docs/simd.md#atan-polynomial); it is
+/// within 1.2e-18 of g, far below the rounding of the f64 evaluation.
+const ATAN_G: [f64; 12] = [
+    0.016285756855221028,
+    -0.034570561981427744,
+    0.04551593220626549,
+    -0.05230454270650244,
+    0.05878928997834775,
+    -0.06666424885738255,
+    0.07692296375032143,
+    -0.09090908753500877,
+    0.11111111105155447,
+    -0.14285714285659828,
+    0.19999999999999804,
+    -0.3333333333333333,
 ];
-const ATAN_Q: [f64; 5] = [
-    2.485846490142306297962E1,
-    1.650270098316988542046E2,
-    4.328810604912902668951E2,
-    4.853903996359136964868E2,
-    1.945506571482613964425E2,
-];
-/// tan(3 pi/8).
+/// tan(3 pi/8) and tan(pi/8).
 const T3P8: f64 = 2.41421356237309504880;
+const TP8: f64 = 0.41421356237309504880;
 /// pi/2 - FRAC_PI_2: the bits of pi/2 beyond the f64.
 const MOREBITS: f64 = 6.123233995736765886130E-17;
 
-/// arctan x (Cephes atan): reduced to |t| <= tan(pi/8) by t = -1/x above tan(3 pi/8) and t = (x-1)/(x+1) above
-/// 0.66, then t + t^3 P(t^2)/Q(t^2).
+/// arctan x: reduced to |t| <= tan(pi/8) as in Cephes atan, by t = -1/x above tan(3 pi/8) and t = (x-1)/(x+1)
+/// above tan(pi/8) (Cephes: 0.66), then t + t^3 g(t^2) with the polynomial [`ATAN_G`] (one division in all, where Cephes' rational form
+/// takes two).
 #[inline(always)]
 fn atan1(x: f64) -> f64 {
     let a = x.abs();
     let big = a > T3P8;
-    let mid = !big && a > 0.66;
+    let mid = !big && a > TP8;
     let num = if big {
         -1.0
     } else if mid {
@@ -103,7 +108,7 @@ fn atan1(x: f64) -> f64 {
         (0.0, 0.0)
     };
     let z = t * t;
-    let r = t * (z * poly(z, &ATAN_P) / poly1(z, &ATAN_Q)) + t;
+    let r = t * (z * poly(z, &ATAN_G)) + t;
     with_sign(base + (r + more), x)
 }
 
@@ -346,7 +351,7 @@ fn pow1(x: f64, y: f64) -> f64 {
 /// Every lane to the power `y`.
 #[inline(always)]
 pub fn pow(x: Lanes, y: f64) -> Lanes {
-    x.map(|v| pow1(v, y))
+    x.zip(Lanes::splat(y), pow1)
 }
 
 /// 2^600, 2^-600, 2^200 and 2^-200: the scaling of [`cbrt1`] into the range where y^3 neither overflows nor

@@ -35,10 +35,14 @@ impl Lanes {
     /// Lanes from the first [`W`] values of `x`, or `x` padded with `pad` when it is shorter.
     #[inline(always)]
     pub fn load(x: &[f64], pad: f64) -> Lanes {
-        let mut v = [pad; W];
-        let n = x.len().min(W);
-        v[..n].copy_from_slice(&x[..n]);
-        Lanes(v)
+        match x.first_chunk::<W>() {
+            Some(full) => Lanes(*full),
+            None => {
+                let mut v = [pad; W];
+                v[..x.len()].copy_from_slice(x);
+                Lanes(v)
+            }
+        }
     }
 
     /// `f` of every lane.

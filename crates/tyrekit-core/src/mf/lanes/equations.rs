@@ -475,11 +475,7 @@ pub(super) fn aligning(
         )
     } else {
         // docs/mf-tyre-forms.md#alpha-eq
-        let eq = |a: Lanes| {
-            let ta = tan(a);
-            atan((ta * ta + kappa_term).sqrt()) * a.sgn()
-        };
-        (eq(alpha_t), eq(alpha_r))
+        (alpha_eq(alpha_t, kappa_term), alpha_eq(alpha_r, kappa_term))
     };
     let s = if forms.book_s {
         p.UNLOADED_RADIUS
@@ -502,6 +498,14 @@ pub(super) fn aligning(
     let t = dt * cosine_shape(bt, ct, et, alpha_t_eq) * pt.cos_prime_alpha * trail_scale * pt.ws; // (4.E73)
     let mz = -t * fy_prime + mzr + s * fx; // (4.E71), (4.E72)
     Aligning { mz, t, mzr }
+}
+
+/// MF-Tyre's equivalent slip angle arctan(sqrt(tan^2 a + (K_x/K_y)^2 kappa^2)) sgn a (Besselink et al. 2010
+/// A54-A55, docs/mf-tyre-forms.md#alpha-eq).
+#[inline(always)]
+fn alpha_eq(a: Lanes, kappa_term: Lanes) -> Lanes {
+    let ta = tan(a);
+    atan((ta * ta + kappa_term).sqrt()) * a.sgn()
 }
 
 /// `overturning::mx`, (4.E69), docs/mf-tyre-forms.md#mx.

@@ -76,12 +76,15 @@ fn rows(m: &Model, inputs: &BatchInput, start: usize, out: &mut [[f64; N_OUTPUTS
             p: column(inputs.p),
             omega,
         };
-        let valid = [x.fz, x.kappa, x.alpha, x.gamma, x.phit, x.vx, x.p]
-            .iter()
-            .chain(omega.as_ref())
-            .fold(Mask::splat(true), |all, v| all.and(v.is_finite()));
-        let outputs = if valid.all() {
-            chunk(m, &x)
+        let mut valid = Mask::splat(true);
+        for v in [x.fz, x.kappa, x.alpha, x.gamma, x.phit, x.vx, x.p] {
+            valid = valid.and(v.is_finite());
+        }
+        if let Some(w) = omega {
+            valid = valid.and(w.is_finite());
+        }
+        if valid.all() {
+            chunk(m, &x, rows);
         } else {
             // A point that is no operating point is all NaN (docs/model.md#evaluation-order); it is evaluated
             // at the nominal state instead, so that it changes nothing for the other lanes.
@@ -97,23 +100,19 @@ fn rows(m: &Model, inputs: &BatchInput, start: usize, out: &mut [[f64; N_OUTPUTS
                 p: at(x.p, p.NOMPRES),
                 omega: omega.map(|w| at(w, 0.0)),
             };
-            let mut o = chunk(m, &nominal);
-            for (j, row) in o.iter_mut().enumerate() {
-                if !valid.0[j] {
-                    *row = Output::nan();
+            chunk(m, &nominal, rows);
+            for (row, ok) in rows.iter_mut().zip(valid.0) {
+                if !ok {
+                    *row = Output::nan().to_array();
                 }
             }
-            o
-        };
-        for (row, o) in rows.iter_mut().zip(outputs) {
-            *row = o.to_array();
         }
     }
 }
 
-/// `Model::evaluate` of one chunk of operating points, one [`Output`] per lane.
+/// `Model::evaluate` of one chunk of operating points into `rows`, one per lane (at most [`W`]).
 #[inline(always)]
-fn chunk(m: &Model, x: &Inputs) -> [Output; W] {
+fn chunk(m: &Model, x: &Inputs, rows: &mut [[f64; N_OUTPUTS]]) {
     let pt = equations::prepare(m, x);
     let cz0 = equations::pressure_stiffness(m, &pt);
     let (omega, re) = equations::rolling_radius(m, &pt, cz0, x.omega);
@@ -147,35 +146,38 @@ fn chunk(m: &Model, x: &Inputs) -> [Output; W] {
         lat.muy
     }; // docs/outputs.md#force-extras
     let alpha = x.vx.eq(0.0).select(0.0, x.alpha); // docs/outputs.md#outputs
-    std::array::from_fn(|j| Output {
-        fx: fx.0[j],
-        fy: fy.0[j],
-        fz: pt.fz_raw.0[j],
-        mx: mx.0[j],
-        my: my.0[j],
-        mz: torque.mz.0[j],
-        kappa: pt.kappa_out.0[j],
-        alpha: alpha.0[j],
-        gamma: x.gamma.0[j],
-        phit: pt.phit.0[j],
-        vx: x.vx.0[j],
-        p: pt.p.0[j],
-        re: re.0[j],
-        rho: rho.0[j],
-        two_a: two_a.0[j],
-        t: torque.t.0[j],
-        mux: long.mux.0[j],
-        muy: muy.0[j],
-        omega: omega.0[j],
-        rl: rl.0[j],
-        two_b: two_b.0[j],
-        mzr: torque.mzr.0[j],
-        cx: cx.0[j],
-        cy: cy.0[j],
-        cz: cz.0[j],
-        kya: lat.kya.0[j],
-        sigmax: sigmax.0[j],
-        sigmay: sigmay.0[j],
-        kxk: long.kxk.0[j],
-    })
+    for (j, row) in rows.iter_mut().enumerate() {
+        *row = Output {
+            fx: fx.0[j],
+            fy: fy.0[j],
+            fz: pt.fz_raw.0[j],
+            mx: mx.0[j],
+            my: my.0[j],
+            mz: torque.mz.0[j],
+            kappa: pt.kappa_out.0[j],
+            alpha: alpha.0[j],
+            gamma: x.gamma.0[j],
+            phit: pt.phit.0[j],
+            vx: x.vx.0[j],
+            p: pt.p.0[j],
+            re: re.0[j],
+            rho: rho.0[j],
+            two_a: two_a.0[j],
+            t: torque.t.0[j],
+            mux: long.mux.0[j],
+            muy: muy.0[j],
+            omega: omega.0[j],
+            rl: rl.0[j],
+            two_b: two_b.0[j],
+            mzr: torque.mzr.0[j],
+            cx: cx.0[j],
+            cy: cy.0[j],
+            cz: cz.0[j],
+            kya: lat.kya.0[j],
+            sigmax: sigmax.0[j],
+            sigmay: sigmay.0[j],
+            kxk: long.kxk.0[j],
+        }
+        .to_array();
+    }
 }
