@@ -230,3 +230,37 @@ fn kernel_matches_the_scalar_path_for_every_covered_option() {
     assert!(near <= REL, "{near:e} at {at_near}");
     assert!(far <= REL_FAR, "{far:e} at {at_far}");
 }
+
+#[test]
+fn every_dispatch_path_gives_the_same_bits() {
+    let mut rng = Rng(0x0123_4567_89ab_cdef);
+    let n = 203;
+    for (_, params) in files() {
+        for opts in [Options::default(), Options::book()] {
+            let model = Model::new(params.clone(), opts).expect("reference parameters are usable");
+            let c = points(&params, n, &mut rng);
+            let inputs = batch(&c, false);
+            let mut dispatched = vec![[0.0; OUTPUT_NAMES.len()]; n];
+            evaluate_rows(&model, &inputs, 0, &mut dispatched);
+            let mut portable = vec![[0.0; OUTPUT_NAMES.len()]; n];
+            super::rows(&model, &inputs, 0, &mut portable);
+            let bits = |rows: &[[f64; OUTPUT_NAMES.len()]]| -> Vec<u64> {
+                rows.iter()
+                    .flatten()
+                    .map(|v| if v.is_nan() { 0 } else { v.to_bits() })
+                    .collect()
+            };
+            assert!(
+                bits(&dispatched) == bits(&portable),
+                "{opts:?}: portable path"
+            );
+            #[cfg(target_arch = "x86_64")]
+            if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
+                let mut avx2 = vec![[0.0; OUTPUT_NAMES.len()]; n];
+                // SAFETY: the CPU has AVX2 and FMA, checked just above.
+                unsafe { super::rows_avx2(&model, &inputs, 0, &mut avx2) };
+                assert!(bits(&dispatched) == bits(&avx2), "{opts:?}: AVX2 path");
+            }
+        }
+    }
+}
