@@ -359,7 +359,8 @@ def test_formulation_follows_the_file_and_can_be_overridden() -> None:
     assert mf62.format == "mf62"
     own = mf62.steady_state(6752.0, alpha=0.05, gamma=0.03)
     as61 = mf62.steady_state(6752.0, alpha=0.05, gamma=0.03, formulation="mf61")
-    assert own.fy == as61.fy and own.mz == as61.mz
+    # MF 6.2 takes the scalar path, MF 6.1 the batch kernel, equal to 1e-13 (docs/simd.md#agreement)
+    assert own.fy == pytest.approx(as61.fy, rel=1e-13) and own.mz == pytest.approx(as61.mz, rel=1e-13)
     assert own.rl != as61.rl and own.rl < own.re + 0.05
     with pytest.raises(ValueError, match="formulation"):
         mf62.steady_state(6752.0, formulation="mf6")
