@@ -8,10 +8,11 @@ use super::ply_conicity::Effective;
 use super::turn_slip::Zeta;
 use super::variant::{Forms, Options, PlyConicity};
 use super::{
-    carcass, contact_patch, lateral, longitudinal, overturning, rolling, rolling_radius, turn_slip,
-    vertical, vertical_62, Input, Output, Outputs, N_OUTPUTS,
+    carcass, contact_patch, lanes, lateral, longitudinal, overturning, rolling, rolling_radius,
+    turn_slip, vertical, vertical_62, Input, Output, Outputs, N_OUTPUTS,
 };
 use crate::params::{Params, PARAMS};
+use crate::simd::W;
 use std::sync::{Mutex, PoisonError};
 
 /// Why a model cannot be built or a batch cannot be evaluated.
@@ -443,21 +444,34 @@ pub struct BatchInput<'a> {
 }
 
 /// Evaluate every point of `inputs` into the rows of `out` (one row of [`N_OUTPUTS`] per point, in
-/// [`super::OUTPUT_NAMES`] order). No allocation per point.
+/// [`super::OUTPUT_NAMES`] order). No allocation per point. The points go through the batch kernel, eight at a
+/// time, where it covers the model's options (docs/simd.md#coverage): the answers are
+/// [`Model::evaluate`]'s to 1e-13 (docs/simd.md#agreement).
 pub fn evaluate_batch(
     model: &Model,
     inputs: &BatchInput,
     out: &mut [[f64; N_OUTPUTS]],
 ) -> Result<(), EvalError> {
     inputs.check(out.len())?;
-    for (i, row) in out.iter_mut().enumerate() {
-        *row = model.evaluate(&inputs.point(i)).to_array();
-    }
+    evaluate_rows(model, inputs, 0, out);
     Ok(())
 }
 
+/// Points `start .. start + rows.len()` of `inputs` into `rows`: through the batch kernel where it covers the
+/// model's options (docs/simd.md#coverage), else one at a time.
+fn evaluate_rows(model: &Model, inputs: &BatchInput, start: usize, rows: &mut [[f64; N_OUTPUTS]]) {
+    if lanes::covers(model) {
+        lanes::evaluate_rows(model, inputs, start, rows);
+    } else {
+        for (j, row) in rows.iter_mut().enumerate() {
+            *row = model.evaluate(&inputs.point(start + j)).to_array();
+        }
+    }
+}
+
 /// [`evaluate_batch`] split over `threads` threads in contiguous chunks (on the calling thread for `threads` <= 1).
-/// Every point is evaluated on its own, so the answers are those of [`evaluate_batch`] whatever the split. The
+/// Every point is evaluated on its own, so the answers are those of [`evaluate_batch`] whatever the split (the
+/// chunks are whole multiples of the kernel's eight lanes, docs/simd.md#dispatch). The
 /// calling thread takes chunks too, so a thread the system refuses to start only slows the batch down.
 pub fn evaluate_batch_parallel(
     model: &Model,
@@ -471,17 +485,17 @@ pub fn evaluate_batch_parallel(
     inputs.check(out.len())?;
     let chunk = chunk_len(out.len(), threads);
     in_parallel(out.chunks_mut(chunk).enumerate(), threads, |(k, rows)| {
-        for (j, row) in rows.iter_mut().enumerate() {
-            *row = model.evaluate(&inputs.point(k * chunk + j)).to_array();
-        }
+        evaluate_rows(model, inputs, k * chunk, rows);
     });
     Ok(())
 }
 
 /// Evaluate the outputs `columns` (positions in [`super::OUTPUT_NAMES`], in the order wanted) of every point of
 /// `inputs` into the column-major (k, N) buffer `out`: `out[j * N + i]` is output `columns[j]` of point `i`.
-/// Works out only what those outputs need (docs/outputs.md#selection); each value is, to the bit, that of
-/// [`Model::evaluate`]. Threads as [`evaluate_batch_parallel`], the answers independent of the split.
+/// Where the batch kernel covers the model's options (docs/simd.md#coverage) the points go through it, eight at a
+/// time, and each value is [`evaluate_batch`]'s; elsewhere only what those outputs need is worked out
+/// (docs/outputs.md#selection), each value to the bit that of [`Model::evaluate`]. Threads as
+/// [`evaluate_batch_parallel`], the answers independent of the split.
 pub fn evaluate_columns(
     model: &Model,
     inputs: &BatchInput,
@@ -544,10 +558,23 @@ pub fn evaluate_variants(
         threads,
         |(model, need, start, mut piece)| {
             let len = piece.first().map_or(0, |part| part.len());
-            for i in 0..len {
-                let row = model.work_out(&inputs.point(start + i), &need).to_array();
-                for (part, &c) in piece.iter_mut().zip(columns) {
-                    part[i] = row[c];
+            if lanes::covers(model) {
+                let mut rows = [[0.0; N_OUTPUTS]; W];
+                for from in (0..len).step_by(W) {
+                    let rows = &mut rows[..W.min(len - from)];
+                    lanes::evaluate_rows(model, inputs, start + from, rows);
+                    for (i, row) in rows.iter().enumerate() {
+                        for (part, &c) in piece.iter_mut().zip(columns) {
+                            part[from + i] = row[c];
+                        }
+                    }
+                }
+            } else {
+                for i in 0..len {
+                    let row = model.work_out(&inputs.point(start + i), &need).to_array();
+                    for (part, &c) in piece.iter_mut().zip(columns) {
+                        part[i] = row[c];
+                    }
                 }
             }
         },
@@ -561,12 +588,15 @@ const CHUNKS_PER_THREAD: usize = 8;
 /// Fewest points in such a chunk, so that taking one costs little beside evaluating it.
 const MIN_CHUNK: usize = 256;
 
-/// The points in each chunk of `n` points split over `threads` threads (at least 1).
+/// The points in each chunk of `n` points split over `threads` threads (at least 1): whole multiples of the
+/// kernel's [`W`] lanes, so that only a batch's last chunk is padded (docs/simd.md#dispatch).
 fn chunk_len(n: usize, threads: usize) -> usize {
     if threads <= 1 {
         return n.max(1);
     }
-    n.div_ceil(threads * CHUNKS_PER_THREAD).max(MIN_CHUNK)
+    n.div_ceil(threads * CHUNKS_PER_THREAD)
+        .max(MIN_CHUNK)
+        .next_multiple_of(W)
 }
 
 /// Run `work` on every item of `items`, on the calling thread and up to `threads - 1` more, each taking the
