@@ -7,6 +7,8 @@ import sys
 from pathlib import Path
 from typing import Optional
 
+import numpy as np
+import numpy.typing as npt
 import pytest
 
 import tyrekit
@@ -55,3 +57,9 @@ def assert_one_line_error(result: subprocess.CompletedProcess, *fragments: str) 
     assert len(lines) == 1 and lines[0].startswith("tyrekit: error: "), result.stderr
     for fragment in fragments:
         assert fragment in lines[0], lines[0]
+
+
+def assert_same_evaluation(actual: npt.ArrayLike, expected: npt.ArrayLike) -> None:
+    """``actual`` and ``expected`` are the same points evaluated, one on the scalar path (one point, the C ABI, the
+    FMU) and one through the batch kernel: equal to 1e-13 relative, NaN where NaN (docs/simd.md#agreement)."""
+    np.testing.assert_allclose(actual, expected, rtol=1e-13, atol=1e-11)

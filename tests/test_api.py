@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import tyrekit
-from conftest import MF61, TIR_DATA
+from conftest import MF61, TIR_DATA, assert_same_evaluation
 
 FORCES = ("fx", "fy", "mz")
 
@@ -147,7 +147,7 @@ def test_selected_outputs_equal_the_full_evaluation_bit_for_bit(mf61: tyrekit.Ty
         for name in outputs:
             np.testing.assert_array_equal(getattr(some, name).view(np.int64), getattr(full, name).view(np.int64))
             assert np.float64(getattr(one, name)).view(np.int64) == np.float64(getattr(full_point, name)).view(np.int64)
-            assert getattr(one, name) == getattr(full, name)[3] or np.isnan(getattr(one, name))
+            assert_same_evaluation(getattr(one, name), getattr(full, name)[3])
         table = mf61.evaluate_table(
             *(np.ascontiguousarray(inputs[k]) for k in ("fz", "kappa", "alpha", "gamma", "phit", "vx")),
             np.full(40, mf61.params["INFLPRES"]),
@@ -198,7 +198,7 @@ def test_one_point_of_numbers_is_a_numpy_scalar_as_an_array_of_one(mf61: tyrekit
     assert all(type(v) is np.float64 for v in one.as_dict().values())
     assert one.as_dict().keys() == array.as_dict().keys()
     for name, value in one.as_dict().items():
-        assert value.tobytes() == np.asarray(getattr(array, name)).tobytes(), name
+        assert_same_evaluation(value, getattr(array, name))
 
 
 def test_mismatched_shapes_are_value_error(default_tyre: tyrekit.Tyre) -> None:

@@ -19,7 +19,7 @@ fmpy = pytest.importorskip("fmpy", reason="fmpy is in the test extra")
 from fmpy.validation import validate_fmu  # noqa: E402
 
 import tyrekit  # noqa: E402
-from conftest import MF61, assert_one_line_error, readme_block, run  # noqa: E402
+from conftest import MF61, assert_one_line_error, assert_same_evaluation, readme_block, run  # noqa: E402
 
 INPUTS = ("fz_in", "kappa_in", "alpha_in", "gamma_in", "phit_in", "vx_in", "p_in")
 KINDS = ("CoSimulation", "ModelExchange")
@@ -131,8 +131,7 @@ def test_a_simulation_gives_the_steady_state_at_the_same_inputs(fmu: Path, mf61:
     result = simulate(fmu, kind, signals, {}, stop=1.0, interval=0.01)
     assert len(result) >= 101 and np.ptp(result["alpha_in"]) > 0.3 and np.ptp(result["fz_in"]) > 5000
     expected = steady_state(mf61, [result[name] for name in INPUTS])
-    assert np.array_equal(outputs(result), expected), "every output to the last bit"
-    assert np.max(np.abs(outputs(result) - expected)) <= 1e-12
+    assert_same_evaluation(outputs(result), expected)
 
 
 def test_parameters_options_and_the_default_pressure_reach_the_model(fmu: Path, mf61: tyrekit.Tyre) -> None:
@@ -147,7 +146,7 @@ def test_parameters_options_and_the_default_pressure_reach_the_model(fmu: Path, 
     mf61.params.update(changes)
     inputs = [result[name] for name in INPUTS[:-1]]
     expected = steady_state(mf61, inputs, variant="book", limits=False, turn_slip=True)
-    assert np.array_equal(outputs(result), expected)
+    assert_same_evaluation(outputs(result), expected)
     assert np.all(result["p"] == 250_000.0)
 
 
@@ -187,7 +186,7 @@ def test_with_relaxation_a_slip_angle_step_rises_over_sigma_y(
     assert np.all(result["alpha"][~after] == 0.0) and np.all(result["alpha_relaxed"] == result["alpha"])
     assert result["alpha"][-1] > 0.99 * alpha, "settled after many relaxation lengths"
     at = [result["alpha"] if name == "alpha_in" else result[name] for name in INPUTS]
-    assert np.array_equal(result["fy"], mf61.steady_state(*at).fy), "the force of the relaxed slip angle"
+    assert_same_evaluation(result["fy"], mf61.steady_state(*at).fy)  # the force of the relaxed slip angle
 
 
 def test_a_parameter_the_model_cannot_use_is_an_fmi_error_with_its_message(fmu: Path) -> None:

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import tyrekit
-from conftest import MF61, run
+from conftest import MF61, assert_same_evaluation, run
 from tyrekit.similarity import Similarity
 
 
@@ -136,7 +136,7 @@ def test_every_field_is_a_flag_of_eval(tmp_path: Path) -> None:
     assert result.returncode == 0, result.stderr
     written = float(out.read_text().splitlines()[1].split(",")[2 + tyrekit.OUTPUT_NAMES.index("fy")])
     tyre = tyrekit.read_tir(MF61)
-    assert written == tyre.steady_state(4000.0, alpha=0.05, ply_conicity="effective", limits=False).fy
+    assert_same_evaluation(written, tyre.steady_state(4000.0, alpha=0.05, ply_conicity="effective", limits=False).fy)
 
 
 def test_plot_entries_take_options_or_keywords(mf61: tyrekit.Tyre) -> None:
