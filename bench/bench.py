@@ -2,8 +2,8 @@
 
 Run: python bench/bench.py [--points N] [--tir FILE]
 
-Prints the cost per point of a batch of combined-slip points through the scalar path of the compiled core, on
-one thread (so per core): all 29 outputs, and the forces and moments alone (``outputs=tyrekit.FORCES``: F_x,
+Prints the cost per point of a batch of combined-slip points through the compiled core's batch kernel
+(docs/simd.md; this file's MF 6.1 options are covered), on one thread (so per core): all 29 outputs, and the forces and moments alone (``outputs=tyrekit.FORCES``: F_x,
 F_y, M_z, M_x, M_y, docs/outputs.md#selection); the same on every core with its scaling over one thread; the
 cost of one single-point ``steady_state`` call from Python; and, as a yardstick, the same batch through a
 straightforward numpy implementation of the pure-slip F_x0 and F_y0 formulas (4.E9)-(4.E30) alone: far less work
@@ -39,45 +39,65 @@ TARGET_SINGLE_US = 1.5
 """Issue 10: one single-point call from Python in at most 1.5 us."""
 
 
-def pure_slip_fx0_fy0(p: Mapping[str, float], fz: Array, kappa: Array, alpha: Array, gamma: Array,
-                      pressure: float) -> Dict[str, Array]:
+def pure_slip_fx0_fy0(
+    p: Mapping[str, float], fz: Array, kappa: Array, alpha: Array, gamma: Array, pressure: float
+) -> Dict[str, Array]:
     """Baseline: pure-slip F_x0 (4.E9-4.E18) and F_y0 (4.E19-4.E30), MF-Tyre forms, no limits [N]."""
-    fz0 = p["FNOMIN"] * p["LFZO"]                                                        # (4.E1)
-    dfz = (fz - fz0) / fz0                                                               # (4.E2a)
-    dpi = (pressure - p["NOMPRES"]) / p["NOMPRES"]                                       # (4.E2b)
+    fz0 = p["FNOMIN"] * p["LFZO"]  # (4.E1)
+    dfz = (fz - fz0) / fz0  # (4.E2a)
+    dpi = (pressure - p["NOMPRES"]) / p["NOMPRES"]  # (4.E2b)
 
-    shx = (p["PHX1"] + p["PHX2"] * dfz) * p["LHX"]                                       # (4.E17)
-    kx = kappa + shx                                                                     # (4.E10)
-    cx = p["PCX1"] * p["LCX"]                                                            # (4.E11)
-    mux = ((p["PDX1"] + p["PDX2"] * dfz) * (1 + p["PPX3"] * dpi + p["PPX4"] * dpi ** 2)
-           * (1 - p["PDX3"] * gamma ** 2) * p["LMUX"])                                   # (4.E13)
-    dx = mux * fz                                                                        # (4.E12)
-    ex = ((p["PEX1"] + p["PEX2"] * dfz + p["PEX3"] * dfz ** 2)
-          * (1 - p["PEX4"] * np.sign(kx)) * p["LEX"])                                    # (4.E14)
-    kxk = (fz * (p["PKX1"] + p["PKX2"] * dfz) * np.exp(p["PKX3"] * dfz)
-           * (1 + p["PPX1"] * dpi + p["PPX2"] * dpi ** 2) * p["LKX"])                    # (4.E15)
-    bx = kxk / (cx * dx + EPS * np.where(dx >= 0, 1.0, -1.0))                            # (4.E16)
-    svx = fz * (p["PVX1"] + p["PVX2"] * dfz) * p["LVX"] * p["LMUX"]                      # (4.E18)
+    shx = (p["PHX1"] + p["PHX2"] * dfz) * p["LHX"]  # (4.E17)
+    kx = kappa + shx  # (4.E10)
+    cx = p["PCX1"] * p["LCX"]  # (4.E11)
+    mux = (
+        (p["PDX1"] + p["PDX2"] * dfz)
+        * (1 + p["PPX3"] * dpi + p["PPX4"] * dpi**2)
+        * (1 - p["PDX3"] * gamma**2)
+        * p["LMUX"]
+    )  # (4.E13)
+    dx = mux * fz  # (4.E12)
+    ex = (p["PEX1"] + p["PEX2"] * dfz + p["PEX3"] * dfz**2) * (1 - p["PEX4"] * np.sign(kx)) * p["LEX"]  # (4.E14)
+    kxk = (
+        fz
+        * (p["PKX1"] + p["PKX2"] * dfz)
+        * np.exp(p["PKX3"] * dfz)
+        * (1 + p["PPX1"] * dpi + p["PPX2"] * dpi**2)
+        * p["LKX"]
+    )  # (4.E15)
+    bx = kxk / (cx * dx + EPS * np.where(dx >= 0, 1.0, -1.0))  # (4.E16)
+    svx = fz * (p["PVX1"] + p["PVX2"] * dfz) * p["LVX"] * p["LMUX"]  # (4.E18)
     fx0 = dx * np.sin(cx * np.arctan(bx * kx - ex * (bx * kx - np.arctan(bx * kx)))) + svx  # (4.E9)
 
-    kya = (p["PKY1"] * fz0 * (1 + p["PPY1"] * dpi) * (1 - p["PKY3"] * np.abs(gamma))
-           * np.sin(p["PKY4"] * np.arctan(fz / ((p["PKY2"] + p["PKY5"] * gamma ** 2)
-                                                * (1 + p["PPY2"] * dpi) * fz0)))
-           * p["LKY"])                                                                   # (4.E25)
-    svyg = fz * (p["PVY3"] + p["PVY4"] * dfz) * gamma * p["LKYC"] * p["LMUY"]            # (4.E28)
-    kyg0 = fz * (p["PKY6"] + p["PKY7"] * dfz) * (1 + p["PPY5"] * dpi) * p["LKYC"]        # (4.E30)
-    shy = ((p["PHY1"] + p["PHY2"] * dfz) * p["LHY"]
-           + (kyg0 * gamma - svyg) / (kya + EPS * np.where(kya >= 0, 1.0, -1.0)))        # (4.E27)
-    ay = alpha + shy                                                                     # (4.E20)
-    cy = p["PCY1"] * p["LCY"]                                                            # (4.E21)
-    muy = ((p["PDY1"] + p["PDY2"] * dfz) * (1 + p["PPY3"] * dpi + p["PPY4"] * dpi ** 2)
-           * (1 - p["PDY3"] * gamma ** 2) * p["LMUY"])                                   # (4.E23)
-    dy = muy * fz                                                                        # (4.E22)
-    ey = ((p["PEY1"] + p["PEY2"] * dfz)
-          * (1 + p["PEY5"] * gamma ** 2 - (p["PEY3"] + p["PEY4"] * gamma) * np.sign(ay))
-          * p["LEY"])                                                                    # (4.E24)
-    by = kya / (cy * dy + EPS * np.where(dy >= 0, 1.0, -1.0))                            # (4.E26)
-    svy = fz * (p["PVY1"] + p["PVY2"] * dfz) * p["LVY"] * p["LMUY"] + svyg               # (4.E29)
+    kya = (
+        p["PKY1"]
+        * fz0
+        * (1 + p["PPY1"] * dpi)
+        * (1 - p["PKY3"] * np.abs(gamma))
+        * np.sin(p["PKY4"] * np.arctan(fz / ((p["PKY2"] + p["PKY5"] * gamma**2) * (1 + p["PPY2"] * dpi) * fz0)))
+        * p["LKY"]
+    )  # (4.E25)
+    svyg = fz * (p["PVY3"] + p["PVY4"] * dfz) * gamma * p["LKYC"] * p["LMUY"]  # (4.E28)
+    kyg0 = fz * (p["PKY6"] + p["PKY7"] * dfz) * (1 + p["PPY5"] * dpi) * p["LKYC"]  # (4.E30)
+    shy = (p["PHY1"] + p["PHY2"] * dfz) * p["LHY"] + (kyg0 * gamma - svyg) / (
+        kya + EPS * np.where(kya >= 0, 1.0, -1.0)
+    )  # (4.E27)
+    ay = alpha + shy  # (4.E20)
+    cy = p["PCY1"] * p["LCY"]  # (4.E21)
+    muy = (
+        (p["PDY1"] + p["PDY2"] * dfz)
+        * (1 + p["PPY3"] * dpi + p["PPY4"] * dpi**2)
+        * (1 - p["PDY3"] * gamma**2)
+        * p["LMUY"]
+    )  # (4.E23)
+    dy = muy * fz  # (4.E22)
+    ey = (
+        (p["PEY1"] + p["PEY2"] * dfz)
+        * (1 + p["PEY5"] * gamma**2 - (p["PEY3"] + p["PEY4"] * gamma) * np.sign(ay))
+        * p["LEY"]
+    )  # (4.E24)
+    by = kya / (cy * dy + EPS * np.where(dy >= 0, 1.0, -1.0))  # (4.E26)
+    svy = fz * (p["PVY1"] + p["PVY2"] * dfz) * p["LVY"] * p["LMUY"] + svyg  # (4.E29)
     fy0 = dy * np.sin(cy * np.arctan(by * ay - ey * (by * ay - np.arctan(by * ay)))) + svy  # (4.E19)
     return {"fx0": fx0, "fy0": fy0}
 
@@ -131,21 +151,29 @@ def main() -> None:
     full_all, forces_all = batch(None, cores), batch(tyrekit.FORCES, cores)
     single = single_call_microseconds(tyre, 20_000)
 
-    print(f"property file: {args.tir.name}; {n} combined-slip points: kappa in [-0.3, 0.3], alpha in "
-          "[-0.25, 0.25] rad, Fz in [0.3, 1.5] FNOMIN, gamma in [-0.05, 0.05] rad; best of "
-          f"{args.repeat} runs; x baseline = the baseline's ns/point over ours (> 1: faster)")
+    print(
+        f"property file: {args.tir.name}; {n} combined-slip points: kappa in [-0.3, 0.3], alpha in "
+        "[-0.25, 0.25] rad, Fz in [0.3, 1.5] FNOMIN, gamma in [-0.05, 0.05] rad; best of "
+        f"{args.repeat} runs; x baseline = the baseline's ns/point over ours (> 1: faster)"
+    )
 
     def line(what: str, ns: float, target: str) -> None:
         print(f"  {what:58} {1e9 / ns:12,.0f} points/s  ({ns:7.1f} ns/point, {baseline / ns:5.2f} x baseline{target})")
 
-    line("scalar path, all 29 outputs, one thread", full, f"; target >= {TARGET_FULL:g} x")
-    line("scalar path, forces only (fx fy mz mx my), one thread", forces, f"; target >= {TARGET_FORCES:g} x")
+    line("batch kernel, all 29 outputs, one thread", full, f"; target >= {TARGET_FULL:g} x")
+    line("batch kernel, forces only (fx fy mz mx my), one thread", forces, f"; target >= {TARGET_FORCES:g} x")
     for what, ns, one in (("all 29 outputs", full_all, full), ("forces only", forces_all, forces)):
-        line(f"scalar path, {what}, {cores} threads (in all)", ns, f"; {one / ns:.2f} x one thread, target >= "
-             f"{TARGET_SCALING:g} x on 2")
+        line(
+            f"batch kernel, {what}, {cores} threads (in all)",
+            ns,
+            f"; {one / ns:.2f} x one thread, target >= {TARGET_SCALING:g} x on 2",
+        )
     line("baseline: numpy pure-slip Fx0+Fy0, a lower bound on work", baseline, "")
-    print(f"  one single-point steady_state call from Python: {single:.2f} us/call (median of 20000; target <= "
-          f"{TARGET_SINGLE_US:g} us)")
+    print(
+        f"  one single-point steady_state call from Python: {single:.2f} us/call (median of 20000; target <= "
+        f"{TARGET_SINGLE_US:g} us)"
+    )
+
 
 if __name__ == "__main__":
     main()

@@ -33,10 +33,21 @@ from tyrekit.fit.synthetic import synthetic_run
 DEFAULT_TIR = Path(__file__).resolve().parent.parent / "examples" / "MagicFormula61_Parameters.tir"
 
 
-FS_TYRE = Path(__file__).resolve().parent.parent / "crates" / "tyrekit-core" / "tests" / "data" / "tir" \
-    / "FSAE_Defaults.tir"
-FS_CHANGES = {"UNLOADED_RADIUS": 0.2032, "RIM_WIDTH": 0.1778, "FNOMIN": 1100.0, "VERTICAL_STIFFNESS": 150e3,
-              "PKX2": -10.0, "PKY1": -60.0, "QSX3": 0.02, "DREFF": -0.15, "BREFF": 100.0, "FREFF": 1.0}
+FS_TYRE = (
+    Path(__file__).resolve().parent.parent / "crates" / "tyrekit-core" / "tests" / "data" / "tir" / "FSAE_Defaults.tir"
+)
+FS_CHANGES = {
+    "UNLOADED_RADIUS": 0.2032,
+    "RIM_WIDTH": 0.1778,
+    "FNOMIN": 1100.0,
+    "VERTICAL_STIFFNESS": 150e3,
+    "PKX2": -10.0,
+    "PKY1": -60.0,
+    "QSX3": 0.02,
+    "DREFF": -0.15,
+    "BREFF": 100.0,
+    "FREFF": 1.0,
+}
 """The Formula Student tyre of tests/test_fit_rig.py: FSAE defaults resized to a 16x7.5-10."""
 
 
@@ -57,20 +68,35 @@ def rig(tir: Optional[str]) -> None:
         total, cpu = time.perf_counter() - clock, time.process_time() - cpu
     report(result, total, f"read, condition and fit; {cpu:.2f} s of CPU")
     print("the generating tyre's RMS on the same samples (the noise and what no steady-state model follows):")
-    truth_rms, _ = summarise(result.data, lambda part, channel: getattr(
-        truth.steady_state(part["fz"], kappa=part["kappa"], alpha=part["alpha"], gamma=part["gamma"], vx=part["vx"],
-                           p=part["p"], limits=False), channel))
+    truth_rms, _ = summarise(
+        result.data,
+        lambda part, channel: getattr(
+            truth.steady_state(
+                part["fz"],
+                kappa=part["kappa"],
+                alpha=part["alpha"],
+                gamma=part["gamma"],
+                vx=part["vx"],
+                p=part["p"],
+                limits=False,
+            ),
+            channel,
+        ),
+    )
     for mine, theirs in zip(result.report.summary, truth_rms):
-        print(f"  {mine.stage:10} {mine.channel:3} fitted {mine.rms:9.4g}  generating {theirs.rms:9.4g}  "
-              f"ratio {mine.rms / theirs.rms:6.3f}")
+        print(
+            f"  {mine.stage:10} {mine.channel:3} fitted {mine.rms:9.4g}  generating {theirs.rms:9.4g}  "
+            f"ratio {mine.rms / theirs.rms:6.3f}"
+        )
 
 
 def report(result: fit.FitResult, total: float, what: str) -> None:
     """Print the stage table, the total and the report's summary."""
     print(f"{'stage':7} {'samples':>8} {'used':>6} {'params':>6} {'iter':>5} {'evals':>6} {'seconds':>8}")
     for s in result.stages:
-        print(f"{s.stage:7} {s.samples:8d} {s.used:6d} {len(s.fitted):6d} {s.iterations:5d} {s.nfev:6d} "
-              f"{s.seconds:8.2f}")
+        print(
+            f"{s.stage:7} {s.samples:8d} {s.used:6d} {len(s.fitted):6d} {s.iterations:5d} {s.nfev:6d} {s.seconds:8.2f}"
+        )
     print(f"total wall time {total:.2f} s ({what}, report included)")
     print(result.report.to_text().split("\nfx0:")[0])
 
@@ -79,8 +105,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tir", default=None, help="tyre the data are generated from")
     parser.add_argument("--rate", type=float, default=125.0, help="samples per second of the runs (default 125)")
-    parser.add_argument("--max-samples", type=int, default=MAX_SAMPLES,
-                        help=f"samples per stage fit (default {MAX_SAMPLES})")
+    parser.add_argument(
+        "--max-samples", type=int, default=MAX_SAMPLES, help=f"samples per stage fit (default {MAX_SAMPLES})"
+    )
     parser.add_argument("--rig", action="store_true", help="the rig-like Calspan pair instead")
     args = parser.parse_args()
     if args.rig:
@@ -90,14 +117,30 @@ def main() -> None:
     fz0, p0 = truth.params["FNOMIN"], truth.params["NOMPRES"]
     loads, pressures = (0.5 * fz0, fz0, 1.5 * fz0), (0.85 * p0, p0, 1.15 * p0)
     clock = time.perf_counter()
-    cornering = synthetic_run(truth, sweep="alpha", loads=loads, cambers=np.radians([0.0, 2.0, 4.0]),
-                              pressures=pressures, rate=args.rate, seed=1)
-    drive_brake = synthetic_run(truth, sweep="kappa", loads=loads, cambers=np.radians([0.0, 2.0]),
-                                pressures=pressures, slip_angles=np.radians([0.0, 3.0, 6.0]),
-                                rate=args.rate, seed=2)
+    cornering = synthetic_run(
+        truth,
+        sweep="alpha",
+        loads=loads,
+        cambers=np.radians([0.0, 2.0, 4.0]),
+        pressures=pressures,
+        rate=args.rate,
+        seed=1,
+    )
+    drive_brake = synthetic_run(
+        truth,
+        sweep="kappa",
+        loads=loads,
+        cambers=np.radians([0.0, 2.0]),
+        pressures=pressures,
+        slip_angles=np.radians([0.0, 3.0, 6.0]),
+        rate=args.rate,
+        seed=2,
+    )
     data = fit.condition(fit.Dataset.concat([cornering, drive_brake]))
-    print(f"data: {len(cornering) + len(drive_brake)} samples generated, {len(data)} after conditioning "
-          f"({time.perf_counter() - clock:.2f} s)")
+    print(
+        f"data: {len(cornering) + len(drive_brake)} samples generated, {len(data)} after conditioning "
+        f"({time.perf_counter() - clock:.2f} s)"
+    )
     clock = time.perf_counter()
     result = run_fit(data, max_samples=args.max_samples)
     report(result, time.perf_counter() - clock, "fit")
