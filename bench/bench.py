@@ -2,13 +2,14 @@
 
 Run: python bench/bench.py [--points N] [--tir FILE]
 
-Prints the cost per point of a batch of combined-slip points through the compiled core's batch kernel
-(docs/simd.md; this file's MF 6.1 options are covered), on one thread (so per core): all 29 outputs, and the forces and moments alone (``outputs=tyrekit.FORCES``: F_x,
-F_y, M_z, M_x, M_y, docs/outputs.md#selection); the same on every core with its scaling over one thread; the
-cost of one single-point ``steady_state`` call from Python; and, as a yardstick, the same batch through a
-straightforward numpy implementation of the pure-slip F_x0 and F_y0 formulas (4.E9)-(4.E30) alone: far less work
-than the full model (no combined slip, no moments, no rolling radius), so a lower bound on the work per point.
-Each batch figure is also given as its speed relative to that baseline (> 1: faster), beside issue 10's targets.
+Prints the cost per point of a batch of combined-slip points through the compiled core's batch kernel (docs/simd.md;
+this file's MF 6.1 options are covered), on one thread (so per core): all 29 outputs, and the forces and moments
+alone (``outputs=tyrekit.FORCES``: F_x, F_y, M_z, M_x, M_y, docs/outputs.md#selection); the same on every core with
+its scaling over one thread; the cost of one single-point ``steady_state`` call from Python; and, as a yardstick,
+the same batch through a straightforward numpy implementation of the pure-slip F_x0 and F_y0 formulas (4.E9)-(4.E30)
+alone: far less work than the full model (no combined slip, no moments, no rolling radius), so a lower bound on the
+work per point. Each batch figure is also given as its speed relative to that baseline (> 1: faster), beside issue
+10's targets.
 """
 
 from __future__ import annotations

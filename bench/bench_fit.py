@@ -26,8 +26,8 @@ import numpy as np
 import tyrekit
 from tyrekit import fit
 from tyrekit.fit.fitter import MAX_SAMPLES
-from tyrekit.fit.quality import summarise
 from tyrekit.fit.fitter import fit as run_fit
+from tyrekit.fit.quality import summarise
 from tyrekit.fit.synthetic import synthetic_run
 
 DEFAULT_TIR = Path(__file__).resolve().parent.parent / "examples" / "MagicFormula61_Parameters.tir"
