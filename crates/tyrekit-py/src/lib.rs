@@ -4,8 +4,7 @@
 //! place ([`tir_error`], [`eval_error`]), a `tyrekit.Options` is turned into core [`Options`] in one place
 //! ([`parse_options`]), and nothing here panics across the boundary.
 
-use numpy::ndarray::{Array2, Array3};
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2};
+use numpy::{PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::{PyKeyError, PyOSError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyFloat, PyInt, PyTuple};
@@ -472,15 +471,13 @@ impl PyTyre {
         let batch = arrays.batch()?;
         let n = batch.fz.len();
         let threads = threads_for(threads, n);
-        let values = py
-            .detach(|| {
-                let mut values = vec![0.0; columns.len() * n];
-                evaluate_columns(&model, &batch, &columns, &mut values, threads).map(|()| values)
-            })
+        // numpy's allocation: large arrays get huge pages (docs/simd.md#speed)
+        let table = PyArray2::<f64>::zeros(py, [columns.len(), n], false);
+        let mut view = table.readwrite();
+        let values = view.as_slice_mut()?;
+        py.detach(|| evaluate_columns(&model, &batch, &columns, values, threads))
             .map_err(|e| eval_error(&e))?;
-        let table = Array2::from_shape_vec((columns.len(), n), values)
-            .map_err(|e| PyValueError::new_err(format!("output shape: {e}")))?;
-        Ok(table.into_pyarray(py))
+        Ok(table)
     }
 
     /// One point of plain numbers (Python floats or ints), without arrays: the outputs named in `outputs`
@@ -633,16 +630,12 @@ impl PyTyre {
         let batch = arrays.batch()?;
         let n = batch.fz.len();
         let threads = threads_for(threads, n * models.len());
-        let shape = (models.len(), columns.len(), n);
-        let out = py
-            .detach(|| {
-                let mut out = vec![0.0; shape.0 * shape.1 * shape.2];
-                evaluate_variants(&models, &batch, &columns, &mut out, threads).map(|()| out)
-            })
+        let table = PyArray3::<f64>::zeros(py, [models.len(), columns.len(), n], false);
+        let mut view = table.readwrite();
+        let out = view.as_slice_mut()?;
+        py.detach(|| evaluate_variants(&models, &batch, &columns, out, threads))
             .map_err(|e| eval_error(&e))?;
-        let table = Array3::from_shape_vec(shape, out)
-            .map_err(|e| PyValueError::new_err(format!("output shape: {e}")))?;
-        Ok(table.into_pyarray(py))
+        Ok(table)
     }
 
     /// Stiffnesses, offsets and equivalent ply-steer slip angle and conicity camber at load `fz` [N], pressure

@@ -324,28 +324,28 @@ impl Model {
 
 /// What a selection of outputs needs worked out: the dependency graph of docs/outputs.md#selection.
 #[derive(Debug, Clone, Copy)]
-struct Needs {
+pub(super) struct Needs {
     /// The outputs asked for.
-    asked: Outputs,
+    pub asked: Outputs,
     /// Wheel speed and effective rolling radius.
-    omega: bool,
+    pub omega: bool,
     /// Pure longitudinal slip: F_x0, mu_x, K_x_kappa.
-    long: bool,
+    pub long: bool,
     /// Pure side slip: F_y0, mu_y, K_y_alpha.
-    lat: bool,
+    pub lat: bool,
     /// Combined-slip F_x and F_y.
-    fx: bool,
-    fy: bool,
+    pub fx: bool,
+    pub fy: bool,
     /// M_z, t and M_zr.
-    torque: bool,
+    pub torque: bool,
     /// Deflection, loaded radius and vertical stiffness.
-    vertical: bool,
+    pub vertical: bool,
     /// Carcass stiffnesses.
-    carcass: bool,
+    pub carcass: bool,
 }
 
 impl Needs {
-    fn of(m: &Model, asked: Outputs) -> Needs {
+    pub(super) fn of(m: &Model, asked: Outputs) -> Needs {
         let torque = asked.intersects(Outputs::MZ | Outputs::T | Outputs::MZR);
         let vertical = asked.intersects(Outputs::RHO | Outputs::RL | Outputs::CZ);
         // MF 6.x relaxation lengths from the slip and carcass stiffnesses, MF 5.2's from the load alone
@@ -557,20 +557,10 @@ pub fn evaluate_variants(
         pieces.into_iter(),
         threads,
         |(model, need, start, mut piece)| {
-            let len = piece.first().map_or(0, |part| part.len());
             if lanes::covers(model) {
-                let mut rows = [[0.0; N_OUTPUTS]; W];
-                for from in (0..len).step_by(W) {
-                    let rows = &mut rows[..W.min(len - from)];
-                    lanes::evaluate_rows(model, inputs, start + from, rows);
-                    for (i, row) in rows.iter().enumerate() {
-                        for (part, &c) in piece.iter_mut().zip(columns) {
-                            part[from + i] = row[c];
-                        }
-                    }
-                }
+                lanes::evaluate_columns(model, inputs, &need, columns, start, &mut piece);
             } else {
-                for i in 0..len {
+                for i in 0..piece.first().map_or(0, |part| part.len()) {
                     let row = model.work_out(&inputs.point(start + i), &need).to_array();
                     for (part, &c) in piece.iter_mut().zip(columns) {
                         part[i] = row[c];

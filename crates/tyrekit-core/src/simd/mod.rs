@@ -26,6 +26,9 @@ pub struct Lanes(pub [f64; W]);
 pub struct Mask(pub [bool; W]);
 
 impl Lanes {
+    /// Every lane NaN.
+    pub const NAN: Lanes = Lanes([f64::NAN; W]);
+
     /// Every lane `x`.
     #[inline(always)]
     pub fn splat(x: f64) -> Lanes {
@@ -43,6 +46,13 @@ impl Lanes {
                 Lanes(v)
             }
         }
+    }
+
+    /// The first `out.len()` lanes (at most [`W`]) into `out`.
+    #[inline(always)]
+    pub fn store(self, out: &mut [f64]) {
+        let n = out.len().min(W);
+        out[..n].copy_from_slice(&self.0[..n]);
     }
 
     /// `f` of every lane.

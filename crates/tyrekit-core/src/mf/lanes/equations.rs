@@ -234,6 +234,15 @@ pub(super) struct PureLongitudinal {
     pub kxk: Lanes,
 }
 
+impl PureLongitudinal {
+    /// Not worked out.
+    pub const NAN: PureLongitudinal = PureLongitudinal {
+        fx0: Lanes::NAN,
+        mux: Lanes::NAN,
+        kxk: Lanes::NAN,
+    };
+}
+
 /// `longitudinal::pure`, (4.E9)-(4.E18).
 #[inline(always)]
 pub(super) fn longitudinal_pure(m: &Model, pt: &Point) -> PureLongitudinal {
@@ -293,6 +302,19 @@ pub(super) struct PureLateral {
     pub cy: f64,
     pub shy: Lanes,
     pub svy: Lanes,
+}
+
+impl PureLateral {
+    /// Not worked out.
+    pub const NAN: PureLateral = PureLateral {
+        fy0: Lanes::NAN,
+        muy: Lanes::NAN,
+        kya: Lanes::NAN,
+        by: Lanes::NAN,
+        cy: f64::NAN,
+        shy: Lanes::NAN,
+        svy: Lanes::NAN,
+    };
 }
 
 /// `lateral::cornering_stiffness` with zeta_3 = 1, (4.E25).
@@ -401,6 +423,15 @@ pub(super) struct Aligning {
     pub mz: Lanes,
     pub t: Lanes,
     pub mzr: Lanes,
+}
+
+impl Aligning {
+    /// Not worked out.
+    pub const NAN: Aligning = Aligning {
+        mz: Lanes::NAN,
+        t: Lanes::NAN,
+        mzr: Lanes::NAN,
+    };
 }
 
 /// `aligning::combined` without turn slip, (4.E33)-(4.E47) and (4.E71)-(4.E78).

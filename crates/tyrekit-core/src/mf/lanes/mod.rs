@@ -2,15 +2,16 @@
 //! [`equations`], the scalar model over lanes, in the order of `Model::evaluate`.
 //!
 //! [`covers`] says which options it evaluates (docs/simd.md#coverage); the batch entries take the scalar path
-//! for the others. The entry [`evaluate_rows`] picks the widest vector extension of the CPU once per call
-//! (docs/simd.md#dispatch).
+//! for the others. The entries [`evaluate_rows`] (every output, a row per point) and [`evaluate_columns`] (the
+//! outputs asked for, a column each, working out only what they need) pick the widest vector extension of the
+//! CPU once per call (docs/simd.md#dispatch).
 
 mod equations;
 #[cfg(test)]
 mod tests;
 
-use super::evaluate::{BatchInput, Model};
-use super::{Output, N_OUTPUTS};
+use super::evaluate::{BatchInput, Model, Needs};
+use super::{OutputLanes, Outputs, N_OUTPUTS};
 use crate::simd::{Lanes, Mask, W};
 use equations::Inputs;
 
@@ -21,50 +22,111 @@ pub(crate) fn covers(m: &Model) -> bool {
     !m.opts.turn_slip && !f.vertical_62 && !f.shift_52 && !f.mz_52 && !f.my_52 && !f.geometry_52
 }
 
-/// Evaluate points `start .. start + out.len()` of `inputs` into `out`, the last chunk padded; `m` must be
-/// [`covers`]ed and `inputs` as long as `start + out.len()`.
+/// Evaluate points `start .. start + out.len()` of `inputs` into `out`, one row of every output per point;
+/// `m` must be [`covers`]ed and `inputs` at least `start + out.len()` long.
 pub(crate) fn evaluate_rows(
     m: &Model,
     inputs: &BatchInput,
     start: usize,
     out: &mut [[f64; N_OUTPUTS]],
 ) {
+    let need = Needs::of(m, Outputs::ALL);
+    run(m, inputs, &need, start, out.len(), |from, chunk| {
+        for (i, row) in out[from..].iter_mut().take(W).enumerate() {
+            for (value, output) in row.iter_mut().zip(chunk) {
+                *value = output.0[i];
+            }
+        }
+    });
+}
+
+/// Evaluate outputs `columns` (positions in [`super::OUTPUT_NAMES`]) of points `start .. start + n` of
+/// `inputs` into `parts`, one slice of n values per column, working out what `need` asks for and no more
+/// (docs/outputs.md#selection); `m` must be [`covers`]ed, `need` cover `columns`, and `inputs` be at least
+/// `start + n` long.
+pub(crate) fn evaluate_columns(
+    m: &Model,
+    inputs: &BatchInput,
+    need: &Needs,
+    columns: &[usize],
+    start: usize,
+    parts: &mut [&mut [f64]],
+) {
+    let n = parts.first().map_or(0, |part| part.len());
+    run(m, inputs, need, start, n, |from, chunk| {
+        for (part, &c) in parts.iter_mut().zip(columns) {
+            chunk[c].store(&mut part[from..]);
+        }
+    });
+}
+
+/// [`chunks`] compiled for the widest vector extension of the CPU (docs/simd.md#dispatch).
+fn run(
+    m: &Model,
+    inputs: &BatchInput,
+    need: &Needs,
+    start: usize,
+    n: usize,
+    store: impl FnMut(usize, &[Lanes; N_OUTPUTS]),
+) {
     #[cfg(target_arch = "x86_64")]
     {
         if is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512dq") {
-            // SAFETY: the CPU has AVX-512F and AVX-512DQ, the features `rows_avx512` is compiled for.
-            return unsafe { rows_avx512(m, inputs, start, out) };
+            // SAFETY: the CPU has AVX-512F and AVX-512DQ, the features `chunks_avx512` is compiled for.
+            return unsafe { chunks_avx512(m, inputs, need, start, n, store) };
         }
         if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
-            // SAFETY: the CPU has AVX2 and FMA, the features `rows_avx2` is compiled for.
-            return unsafe { rows_avx2(m, inputs, start, out) };
+            // SAFETY: the CPU has AVX2 and FMA, the features `chunks_avx2` is compiled for.
+            return unsafe { chunks_avx2(m, inputs, need, start, n, store) };
         }
     }
-    rows(m, inputs, start, out);
+    chunks(m, inputs, need, start, n, store);
 }
 
-/// [`rows`] compiled for AVX-512 (docs/simd.md#dispatch).
+/// [`chunks`] compiled for AVX-512 (docs/simd.md#dispatch).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512dq")]
-fn rows_avx512(m: &Model, inputs: &BatchInput, start: usize, out: &mut [[f64; N_OUTPUTS]]) {
-    rows(m, inputs, start, out);
+fn chunks_avx512(
+    m: &Model,
+    inputs: &BatchInput,
+    need: &Needs,
+    start: usize,
+    n: usize,
+    store: impl FnMut(usize, &[Lanes; N_OUTPUTS]),
+) {
+    chunks(m, inputs, need, start, n, store);
 }
 
-/// [`rows`] compiled for AVX2 (docs/simd.md#dispatch).
+/// [`chunks`] compiled for AVX2 (docs/simd.md#dispatch).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn rows_avx2(m: &Model, inputs: &BatchInput, start: usize, out: &mut [[f64; N_OUTPUTS]]) {
-    rows(m, inputs, start, out);
+fn chunks_avx2(
+    m: &Model,
+    inputs: &BatchInput,
+    need: &Needs,
+    start: usize,
+    n: usize,
+    store: impl FnMut(usize, &[Lanes; N_OUTPUTS]),
+) {
+    chunks(m, inputs, need, start, n, store);
 }
 
-/// The chunks of [`evaluate_rows`], inlined into each entry point so that it is compiled for that entry's
-/// features.
+/// Points `start .. start + n` of `inputs`, [`W`] at a time (the last chunk padded), each chunk's outputs handed
+/// to `store` with the position of its first point counted from `start`. Inlined into each entry point so that
+/// it is compiled for that entry's features.
 #[inline(always)]
-fn rows(m: &Model, inputs: &BatchInput, start: usize, out: &mut [[f64; N_OUTPUTS]]) {
-    for (k, rows) in out.chunks_mut(W).enumerate() {
-        let from = start + k * W;
-        let to = from + rows.len();
-        let column = |x: &[f64]| Lanes::load(&x[from..to], x[from]);
+fn chunks(
+    m: &Model,
+    inputs: &BatchInput,
+    need: &Needs,
+    start: usize,
+    n: usize,
+    mut store: impl FnMut(usize, &[Lanes; N_OUTPUTS]),
+) {
+    for from in (0..n).step_by(W) {
+        let at = start + from;
+        let to = start + n.min(from + W);
+        let column = |x: &[f64]| Lanes::load(&x[at..to], x[at]);
         let omega = inputs.omega.map(column);
         let x = Inputs {
             fz: column(inputs.fz),
@@ -84,7 +146,7 @@ fn rows(m: &Model, inputs: &BatchInput, start: usize, out: &mut [[f64; N_OUTPUTS
             valid = valid.and(w.is_finite());
         }
         if valid.all() {
-            chunk(m, &x, rows);
+            store(from, &chunk(m, &x, need).to_array());
         } else {
             // A point that is no operating point is all NaN (docs/model.md#evaluation-order); it is evaluated
             // at the nominal state instead, so that it changes nothing for the other lanes.
@@ -100,84 +162,126 @@ fn rows(m: &Model, inputs: &BatchInput, start: usize, out: &mut [[f64; N_OUTPUTS
                 p: at(x.p, p.NOMPRES),
                 omega: omega.map(|w| at(w, 0.0)),
             };
-            chunk(m, &nominal, rows);
-            for (row, ok) in rows.iter_mut().zip(valid.0) {
-                if !ok {
-                    *row = Output::nan().to_array();
-                }
-            }
+            let outputs = chunk(m, &nominal, need)
+                .to_array()
+                .map(|v| valid.select(v, f64::NAN));
+            store(from, &outputs);
         }
     }
 }
 
-/// `Model::evaluate` of one chunk of operating points into `rows`, one per lane (at most [`W`]).
+/// `Model::work_out` of one chunk of operating points, a lane per point: what `need` asks for, the rest NaN.
 #[inline(always)]
-fn chunk(m: &Model, x: &Inputs, rows: &mut [[f64; N_OUTPUTS]]) {
+fn chunk(m: &Model, x: &Inputs, need: &Needs) -> OutputLanes {
+    let nan = Lanes::NAN;
     let pt = equations::prepare(m, x);
     let cz0 = equations::pressure_stiffness(m, &pt);
-    let (omega, re) = equations::rolling_radius(m, &pt, cz0, x.omega);
-    let long = equations::longitudinal_pure(m, &pt);
-    let lat = equations::lateral_pure(m, &pt, false);
-    let fx = equations::g_x_alpha(m, &pt) * long.fx0; // (4.E50)
-    let gyk = equations::g_y_kappa(m, &pt, pt.gamma_s);
-    let fy = gyk * lat.fy0 + equations::s_vy_kappa(m, &pt, lat.muy); // (4.E58)
-                                                                     // F_y0 at gamma* = 0: F_y0 itself where every lane is upright (docs/mf-tyre-forms.md#fy-prime)
-    let flat = if equations::upright(&pt).all() {
-        lat
+    let (omega, re) = if need.omega {
+        equations::rolling_radius(m, &pt, cz0, x.omega)
     } else {
-        equations::lateral_pure(m, &pt, true)
+        (nan, nan)
     };
-    let fy_prime = if m.forms.book_fy_prime {
-        equations::g_y_kappa(m, &pt, Lanes::splat(0.0)) * flat.fy0 // (4.E74)
+    let long = if need.long {
+        equations::longitudinal_pure(m, &pt)
     } else {
-        gyk * flat.fy0 // docs/mf-tyre-forms.md#fy-prime
+        equations::PureLongitudinal::NAN
     };
-    let torque = equations::aligning(m, &pt, &lat, fy_prime, long.kxk, fx, fy);
-    let mx = equations::mx(m, &pt, fy);
-    let my = equations::my(m, &pt, fx);
-    let (rho, rl, cz) = equations::deflection(m, &pt, omega, fx, fy);
-    let (two_a, two_b) = equations::contact_patch(m, &pt, cz0);
-    let (cx, cy) = equations::carcass_stiffness(m, &pt);
-    let sigmax = (long.kxk / cx).abs(); // docs/outputs.md#relaxation
-    let sigmay = (lat.kya / cy).abs();
+    let lat = if need.lat {
+        equations::lateral_pure(m, &pt, false)
+    } else {
+        equations::PureLateral::NAN
+    };
+    let fx = if need.fx {
+        equations::g_x_alpha(m, &pt) * long.fx0 // (4.E50)
+    } else {
+        nan
+    };
+    let (gyk, fy) = if need.fy {
+        let gyk = equations::g_y_kappa(m, &pt, pt.gamma_s);
+        (gyk, gyk * lat.fy0 + equations::s_vy_kappa(m, &pt, lat.muy)) // (4.E58)
+    } else {
+        (nan, nan)
+    };
+    let torque = if need.torque {
+        // F_y0 at gamma* = 0: F_y0 itself where every lane is upright (docs/mf-tyre-forms.md#fy-prime)
+        let flat = if equations::upright(&pt).all() {
+            lat
+        } else {
+            equations::lateral_pure(m, &pt, true)
+        };
+        let fy_prime = if m.forms.book_fy_prime {
+            equations::g_y_kappa(m, &pt, Lanes::splat(0.0)) * flat.fy0 // (4.E74)
+        } else {
+            gyk * flat.fy0 // docs/mf-tyre-forms.md#fy-prime
+        };
+        equations::aligning(m, &pt, &lat, fy_prime, long.kxk, fx, fy)
+    } else {
+        equations::Aligning::NAN
+    };
+    let mx = if need.asked.contains(Outputs::MX) {
+        equations::mx(m, &pt, fy)
+    } else {
+        nan
+    };
+    let my = if need.asked.contains(Outputs::MY) {
+        equations::my(m, &pt, fx)
+    } else {
+        nan
+    };
+    let (rho, rl, cz) = if need.vertical {
+        equations::deflection(m, &pt, omega, fx, fy)
+    } else {
+        (nan, nan, nan)
+    };
+    let (two_a, two_b) = if need.asked.intersects(Outputs::TWO_A | Outputs::TWO_B) {
+        equations::contact_patch(m, &pt, cz0)
+    } else {
+        (nan, nan)
+    };
+    let (cx, cy) = if need.carcass {
+        equations::carcass_stiffness(m, &pt)
+    } else {
+        (nan, nan)
+    };
+    let (sigmax, sigmay) = if need.asked.intersects(Outputs::SIGMAX | Outputs::SIGMAY) {
+        ((long.kxk / cx).abs(), (lat.kya / cy).abs()) // docs/outputs.md#relaxation
+    } else {
+        (nan, nan)
+    };
     let muy = if m.opts.limits {
         lat.muy.abs()
     } else {
         lat.muy
     }; // docs/outputs.md#force-extras
-    let alpha = x.vx.eq(0.0).select(0.0, x.alpha); // docs/outputs.md#outputs
-    for (j, row) in rows.iter_mut().enumerate() {
-        *row = Output {
-            fx: fx.0[j],
-            fy: fy.0[j],
-            fz: pt.fz_raw.0[j],
-            mx: mx.0[j],
-            my: my.0[j],
-            mz: torque.mz.0[j],
-            kappa: pt.kappa_out.0[j],
-            alpha: alpha.0[j],
-            gamma: x.gamma.0[j],
-            phit: pt.phit.0[j],
-            vx: x.vx.0[j],
-            p: pt.p.0[j],
-            re: re.0[j],
-            rho: rho.0[j],
-            two_a: two_a.0[j],
-            t: torque.t.0[j],
-            mux: long.mux.0[j],
-            muy: muy.0[j],
-            omega: omega.0[j],
-            rl: rl.0[j],
-            two_b: two_b.0[j],
-            mzr: torque.mzr.0[j],
-            cx: cx.0[j],
-            cy: cy.0[j],
-            cz: cz.0[j],
-            kya: lat.kya.0[j],
-            sigmax: sigmax.0[j],
-            sigmay: sigmay.0[j],
-            kxk: long.kxk.0[j],
-        }
-        .to_array();
+    OutputLanes {
+        fx,
+        fy,
+        fz: pt.fz_raw,
+        mx,
+        my,
+        mz: torque.mz,
+        kappa: pt.kappa_out,
+        alpha: x.vx.eq(0.0).select(0.0, x.alpha), // docs/outputs.md#outputs
+        gamma: x.gamma,
+        phit: pt.phit,
+        vx: x.vx,
+        p: pt.p,
+        re,
+        rho,
+        two_a,
+        t: torque.t,
+        mux: long.mux,
+        muy,
+        omega,
+        rl,
+        two_b,
+        mzr: torque.mzr,
+        cx,
+        cy,
+        cz,
+        kya: lat.kya,
+        sigmax,
+        sigmay,
+        kxk: long.kxk,
     }
 }

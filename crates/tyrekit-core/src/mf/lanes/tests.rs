@@ -2,10 +2,12 @@
 //! negative and huge loads, standstill, backward and low speeds, huge slips and points that are no operating
 //! points, for every option set the kernel covers, on the two property files of the reference tests.
 
+use super::super::evaluate::Needs;
 use super::super::variant::{CamberInput, Formulation, PlyConicity, SlipAngleInput, Variant};
-use super::super::{BatchInput, Input, Model, Options, OUTPUT_NAMES};
-use super::{covers, evaluate_rows};
+use super::super::{BatchInput, Input, Model, Options, Outputs, N_OUTPUTS, OUTPUT_NAMES};
+use super::{covers, evaluate_columns, evaluate_rows};
 use crate::params::Params;
+use crate::simd::{Lanes, W};
 use crate::tir::parse_tir;
 
 /// Relative tolerance of every kernel output against the scalar path (docs/simd.md#agreement).
@@ -231,6 +233,41 @@ fn kernel_matches_the_scalar_path_for_every_covered_option() {
     assert!(far <= REL_FAR, "{far:e} at {at_far}");
 }
 
+/// Every output of points `0 .. n` of `inputs` through `entry` (one of the kernel's compiled forms of
+/// [`super::chunks`]), a row per point.
+fn rows_through(
+    entry: impl Fn(
+        &Model,
+        &BatchInput,
+        &Needs,
+        usize,
+        usize,
+        &mut dyn FnMut(usize, &[Lanes; N_OUTPUTS]),
+    ),
+    model: &Model,
+    inputs: &BatchInput,
+    n: usize,
+) -> Vec<[f64; N_OUTPUTS]> {
+    let mut rows = vec![[0.0; N_OUTPUTS]; n];
+    let need = Needs::of(model, Outputs::ALL);
+    entry(model, inputs, &need, 0, n, &mut |from, chunk| {
+        for (i, row) in rows[from..].iter_mut().take(W).enumerate() {
+            for (value, output) in row.iter_mut().zip(chunk) {
+                *value = output.0[i];
+            }
+        }
+    });
+    rows
+}
+
+/// The bits of every value (NaN as 0, whatever its payload).
+fn bits<const K: usize>(rows: &[[f64; K]]) -> Vec<u64> {
+    rows.iter()
+        .flatten()
+        .map(|v| if v.is_nan() { 0 } else { v.to_bits() })
+        .collect()
+}
+
 #[test]
 fn every_dispatch_path_gives_the_same_bits() {
     let mut rng = Rng(0x0123_4567_89ab_cdef);
@@ -240,26 +277,72 @@ fn every_dispatch_path_gives_the_same_bits() {
             let model = Model::new(params.clone(), opts).expect("reference parameters are usable");
             let c = points(&params, n, &mut rng);
             let inputs = batch(&c, false);
-            let mut dispatched = vec![[0.0; OUTPUT_NAMES.len()]; n];
+            let mut dispatched = vec![[0.0; N_OUTPUTS]; n];
             evaluate_rows(&model, &inputs, 0, &mut dispatched);
-            let mut portable = vec![[0.0; OUTPUT_NAMES.len()]; n];
-            super::rows(&model, &inputs, 0, &mut portable);
-            let bits = |rows: &[[f64; OUTPUT_NAMES.len()]]| -> Vec<u64> {
-                rows.iter()
-                    .flatten()
-                    .map(|v| if v.is_nan() { 0 } else { v.to_bits() })
-                    .collect()
-            };
+            let portable = rows_through(
+                |m, x, need, start, n, store| super::chunks(m, x, need, start, n, store),
+                &model,
+                &inputs,
+                n,
+            );
             assert!(
                 bits(&dispatched) == bits(&portable),
                 "{opts:?}: portable path"
             );
             #[cfg(target_arch = "x86_64")]
             if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
-                let mut avx2 = vec![[0.0; OUTPUT_NAMES.len()]; n];
-                // SAFETY: the CPU has AVX2 and FMA, checked just above.
-                unsafe { super::rows_avx2(&model, &inputs, 0, &mut avx2) };
+                let avx2 = rows_through(
+                    // SAFETY: the CPU has AVX2 and FMA, checked just above.
+                    |m, x, need, start, n, store| unsafe {
+                        super::chunks_avx2(m, x, need, start, n, store)
+                    },
+                    &model,
+                    &inputs,
+                    n,
+                );
                 assert!(bits(&dispatched) == bits(&avx2), "{opts:?}: AVX2 path");
+            }
+        }
+    }
+}
+
+#[test]
+fn a_selection_gives_the_bits_of_every_output() {
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let n = 101;
+    let selections: [&[&str]; 5] = [
+        &["fx", "fy", "mz", "mx", "my"],
+        &["fy"],
+        &["my", "fx"],
+        &["rl", "two_b", "sigmay", "omega"],
+        &["mzr", "cz", "kxk", "muy"],
+    ];
+    for (_, params) in files() {
+        for opts in covered_options() {
+            let model = Model::new(params.clone(), opts).expect("reference parameters are usable");
+            let c = points(&params, n, &mut rng);
+            let inputs = batch(&c, false);
+            let mut every = vec![[0.0; N_OUTPUTS]; n];
+            evaluate_rows(&model, &inputs, 0, &mut every);
+            for names in selections {
+                let columns: Vec<usize> = names
+                    .iter()
+                    .map(|name| Outputs::index_of(name).expect("an output name"))
+                    .collect();
+                let need = Needs::of(&model, Outputs::from_indices(&columns));
+                let mut values = vec![0.0; columns.len() * n];
+                let mut parts: Vec<&mut [f64]> = values.chunks_mut(n).collect();
+                evaluate_columns(&model, &inputs, &need, &columns, 0, &mut parts);
+                for (j, &c) in columns.iter().enumerate() {
+                    let alone: Vec<[f64; 1]> =
+                        values[j * n..(j + 1) * n].iter().map(|&v| [v]).collect();
+                    let all: Vec<[f64; 1]> = every.iter().map(|row| [row[c]]).collect();
+                    assert!(
+                        bits(&alone) == bits(&all),
+                        "{} asked with {names:?}, {opts:?}",
+                        OUTPUT_NAMES[c]
+                    );
+                }
             }
         }
     }
