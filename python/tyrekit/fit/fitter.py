@@ -483,9 +483,10 @@ class _Settings:
     kappa_pure: float
     progress: Optional[ProgressCallback]
 
-    def least_squares_fit(self, problem: "_Problem", max_nfev: int) -> Tuple[Array, str]:
-        """Minimise ``problem`` from its start (trust-region reflective, in its bounds); its parameters are left
-        at the values reached. Returns those values and the optimiser's status."""
+    def least_squares_fit(self, problem: "_Problem", max_nfev: int, tr_solver: str = "exact") -> Tuple[Array, str]:
+        """Minimise ``problem`` from its start (trust-region reflective, in its bounds, the trust-region steps
+        by ``tr_solver``: "exact" or "lsmr", docs/fitting.md#trust-region-steps); its parameters are left at the
+        values reached. Returns those values and the optimiser's status."""
         try:
             result = self.least_squares(
                 problem.residuals,
@@ -493,6 +494,7 @@ class _Settings:
                 jac=problem.jacobian,
                 bounds=problem.bounds(),
                 method="trf",
+                tr_solver=tr_solver,
                 loss=self.loss,
                 f_scale=self.f_scale,
                 x_scale="jac",
@@ -581,7 +583,7 @@ def _refine(settings: _Settings, tyre: Tyre, dataset: Dataset, outcomes: Sequenc
             )
         )
     problem = _Problem("refine", tyre, data, targets, free, levels, settings.bounds, constraints, progress, 0, 0)
-    x, message = settings.least_squares_fit(problem, REFINE_ITERATIONS)
+    x, message = settings.least_squares_fit(problem, REFINE_ITERATIONS, tr_solver="lsmr")
     outcome = StageOutcome(
         "refine",
         title,
