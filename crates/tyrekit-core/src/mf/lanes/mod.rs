@@ -31,7 +31,14 @@ pub(crate) fn evaluate_rows(
     out: &mut [[f64; N_OUTPUTS]],
 ) {
     let need = Needs::of(m, Outputs::ALL);
-    run(m, inputs, &need, start, out.len(), |from, chunk| {
+    let job = Job {
+        m,
+        inputs,
+        need: &need,
+        start,
+        n: out.len(),
+    };
+    run(&job, |from, chunk| {
         for (i, row) in out[from..].iter_mut().take(W).enumerate() {
             for (value, output) in row.iter_mut().zip(chunk) {
                 *value = output.0[i];
@@ -53,76 +60,77 @@ pub(crate) fn evaluate_columns(
     parts: &mut [&mut [f64]],
 ) {
     let n = parts.first().map_or(0, |part| part.len());
-    run(m, inputs, need, start, n, |from, chunk| {
+    let job = Job {
+        m,
+        inputs,
+        need,
+        start,
+        n,
+    };
+    run(&job, |from, chunk| {
         for (part, &c) in parts.iter_mut().zip(columns) {
             chunk[c].store(&mut part[from..]);
         }
     });
 }
 
-/// [`chunks`] compiled for the widest vector extension of the CPU (docs/simd.md#dispatch).
-fn run(
-    m: &Model,
-    inputs: &BatchInput,
-    need: &Needs,
+/// One call of the kernel: points `start .. start + n` of `inputs` through `m`, working out what `need` asks for.
+#[derive(Clone, Copy)]
+struct Job<'a> {
+    m: &'a Model,
+    inputs: &'a BatchInput<'a>,
+    need: &'a Needs,
     start: usize,
     n: usize,
-    store: impl FnMut(usize, &[Lanes; N_OUTPUTS]),
-) {
+}
+
+/// Where a chunk's outputs go: called with the position of the chunk's first point (counted from the job's
+/// start) and one [`Lanes`] per output, in [`super::OUTPUT_NAMES`] order.
+trait Store: FnMut(usize, &[Lanes; N_OUTPUTS]) {}
+
+impl<F: FnMut(usize, &[Lanes; N_OUTPUTS])> Store for F {}
+
+/// [`chunks`] compiled for the widest vector extension of the CPU (docs/simd.md#dispatch).
+fn run(job: &Job, store: impl Store) {
     #[cfg(target_arch = "x86_64")]
     {
         if is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512dq") {
             // SAFETY: the CPU has AVX-512F and AVX-512DQ, the features `chunks_avx512` is compiled for.
-            return unsafe { chunks_avx512(m, inputs, need, start, n, store) };
+            return unsafe { chunks_avx512(job, store) };
         }
         if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
             // SAFETY: the CPU has AVX2 and FMA, the features `chunks_avx2` is compiled for.
-            return unsafe { chunks_avx2(m, inputs, need, start, n, store) };
+            return unsafe { chunks_avx2(job, store) };
         }
     }
-    chunks(m, inputs, need, start, n, store);
+    chunks(job, store);
 }
 
 /// [`chunks`] compiled for AVX-512 (docs/simd.md#dispatch).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512dq")]
-fn chunks_avx512(
-    m: &Model,
-    inputs: &BatchInput,
-    need: &Needs,
-    start: usize,
-    n: usize,
-    store: impl FnMut(usize, &[Lanes; N_OUTPUTS]),
-) {
-    chunks(m, inputs, need, start, n, store);
+fn chunks_avx512(job: &Job, store: impl Store) {
+    chunks(job, store);
 }
 
 /// [`chunks`] compiled for AVX2 (docs/simd.md#dispatch).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn chunks_avx2(
-    m: &Model,
-    inputs: &BatchInput,
-    need: &Needs,
-    start: usize,
-    n: usize,
-    store: impl FnMut(usize, &[Lanes; N_OUTPUTS]),
-) {
-    chunks(m, inputs, need, start, n, store);
+fn chunks_avx2(job: &Job, store: impl Store) {
+    chunks(job, store);
 }
 
-/// Points `start .. start + n` of `inputs`, [`W`] at a time (the last chunk padded), each chunk's outputs handed
-/// to `store` with the position of its first point counted from `start`. Inlined into each entry point so that
-/// it is compiled for that entry's features.
+/// The job's points, [`W`] at a time (the last chunk padded), each chunk's outputs handed to `store`. Inlined
+/// into each entry point so that it is compiled for that entry's features.
 #[inline(always)]
-fn chunks(
-    m: &Model,
-    inputs: &BatchInput,
-    need: &Needs,
-    start: usize,
-    n: usize,
-    mut store: impl FnMut(usize, &[Lanes; N_OUTPUTS]),
-) {
+fn chunks(job: &Job, mut store: impl Store) {
+    let &Job {
+        m,
+        inputs,
+        need,
+        start,
+        n,
+    } = job;
     for from in (0..n).step_by(W) {
         let at = start + from;
         let to = start + n.min(from + W);

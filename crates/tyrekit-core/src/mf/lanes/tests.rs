@@ -5,7 +5,7 @@
 use super::super::evaluate::Needs;
 use super::super::variant::{CamberInput, Formulation, PlyConicity, SlipAngleInput, Variant};
 use super::super::{BatchInput, Input, Model, Options, Outputs, N_OUTPUTS, OUTPUT_NAMES};
-use super::{covers, evaluate_columns, evaluate_rows};
+use super::{covers, evaluate_columns, evaluate_rows, Job};
 use crate::params::Params;
 use crate::simd::{Lanes, W};
 use crate::tir::parse_tir;
@@ -236,21 +236,21 @@ fn kernel_matches_the_scalar_path_for_every_covered_option() {
 /// Every output of points `0 .. n` of `inputs` through `entry` (one of the kernel's compiled forms of
 /// [`super::chunks`]), a row per point.
 fn rows_through(
-    entry: impl Fn(
-        &Model,
-        &BatchInput,
-        &Needs,
-        usize,
-        usize,
-        &mut dyn FnMut(usize, &[Lanes; N_OUTPUTS]),
-    ),
+    entry: impl Fn(&Job, &mut dyn FnMut(usize, &[Lanes; N_OUTPUTS])),
     model: &Model,
     inputs: &BatchInput,
     n: usize,
 ) -> Vec<[f64; N_OUTPUTS]> {
     let mut rows = vec![[0.0; N_OUTPUTS]; n];
     let need = Needs::of(model, Outputs::ALL);
-    entry(model, inputs, &need, 0, n, &mut |from, chunk| {
+    let job = Job {
+        m: model,
+        inputs,
+        need: &need,
+        start: 0,
+        n,
+    };
+    entry(&job, &mut |from, chunk| {
         for (i, row) in rows[from..].iter_mut().take(W).enumerate() {
             for (value, output) in row.iter_mut().zip(chunk) {
                 *value = output.0[i];
@@ -279,12 +279,7 @@ fn every_dispatch_path_gives_the_same_bits() {
             let inputs = batch(&c, false);
             let mut dispatched = vec![[0.0; N_OUTPUTS]; n];
             evaluate_rows(&model, &inputs, 0, &mut dispatched);
-            let portable = rows_through(
-                |m, x, need, start, n, store| super::chunks(m, x, need, start, n, store),
-                &model,
-                &inputs,
-                n,
-            );
+            let portable = rows_through(|job, store| super::chunks(job, store), &model, &inputs, n);
             assert!(
                 bits(&dispatched) == bits(&portable),
                 "{opts:?}: portable path"
@@ -293,9 +288,7 @@ fn every_dispatch_path_gives_the_same_bits() {
             if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
                 let avx2 = rows_through(
                     // SAFETY: the CPU has AVX2 and FMA, checked just above.
-                    |m, x, need, start, n, store| unsafe {
-                        super::chunks_avx2(m, x, need, start, n, store)
-                    },
+                    |job, store| unsafe { super::chunks_avx2(job, store) },
                     &model,
                     &inputs,
                     n,
