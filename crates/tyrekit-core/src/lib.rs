@@ -14,6 +14,8 @@ pub mod overturning;
 pub mod params;
 pub mod simd;
 pub mod similarity;
+#[cfg(test)]
+mod test_rng;
 pub mod tir;
 pub mod tyre;
 pub mod units;

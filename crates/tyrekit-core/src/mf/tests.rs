@@ -5,6 +5,7 @@ use super::inputs::prepare;
 use super::turn_slip::Zeta;
 use super::*;
 use crate::params::Params;
+use crate::test_rng::Rng;
 
 /// A round-number parameter set for working the printed equations by hand.
 fn hand_params() -> Params {
@@ -1154,51 +1155,37 @@ fn every_combination() -> Vec<Options> {
     all
 }
 
-/// A small xorshift generator: uniform numbers in [0, 1).
-struct Uniform(u64);
-
-impl Uniform {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn within(&mut self, low: f64, high: f64) -> f64 {
-        low + (high - low) * self.next()
-    }
-}
-
 /// Random operating points over the whole range: lift-off, standstill and backward running, large slips,
 /// turn slip, the wheel speed given or estimated.
-fn random_points(draw: &mut Uniform, n: usize) -> Vec<Input> {
+fn random_points(draw: &mut Rng, n: usize) -> Vec<Input> {
     (0..n)
         .map(|i| Input {
-            fz: draw.within(-500.0, 9000.0),
-            kappa: draw.within(-0.6, 0.6),
-            alpha: draw.within(-0.6, 0.6),
-            gamma: draw.within(-0.2, 0.2),
-            phit: draw.within(-0.5, 0.5),
+            fz: draw.uniform(-500.0, 9000.0),
+            kappa: draw.uniform(-0.6, 0.6),
+            alpha: draw.uniform(-0.6, 0.6),
+            gamma: draw.uniform(-0.2, 0.2),
+            phit: draw.uniform(-0.5, 0.5),
             vx: match i % 5 {
                 0 => 0.0,
-                1 => draw.within(-1.0, 1.0),
-                2 => draw.within(-30.0, 0.0),
-                _ => draw.within(0.0, 40.0),
+                1 => draw.uniform(-1.0, 1.0),
+                2 => draw.uniform(-30.0, 0.0),
+                _ => draw.uniform(0.0, 40.0),
             },
-            p: draw.within(1.5e5, 3.0e5),
-            omega: (i % 3 == 0).then(|| draw.within(-100.0, 100.0)),
+            p: draw.uniform(1.5e5, 3.0e5),
+            omega: (i % 3 == 0).then(|| draw.uniform(-100.0, 100.0)),
         })
         .collect()
 }
 
 /// The outputs of random sets: each one alone, the forces, and random subsets.
-fn selections(draw: &mut Uniform) -> Vec<Outputs> {
+fn selections(draw: &mut Rng) -> Vec<Outputs> {
     let mut sets: Vec<Outputs> = (0..N_OUTPUTS).map(Outputs::at).collect();
     sets.push(Outputs::FORCES);
     sets.push(Outputs::NONE);
     for _ in 0..10 {
-        let picked: Vec<usize> = (0..N_OUTPUTS).filter(|_| draw.next() < 0.2).collect();
+        let picked: Vec<usize> = (0..N_OUTPUTS)
+            .filter(|_| draw.uniform(0.0, 1.0) < 0.2)
+            .collect();
         sets.push(Outputs::from_indices(&picked));
     }
     sets
@@ -1206,7 +1193,7 @@ fn selections(draw: &mut Uniform) -> Vec<Outputs> {
 
 #[test]
 fn selected_outputs_are_bit_identical_to_the_full_evaluation() {
-    let mut draw = Uniform(0x9e37_79b9_7f4a_7c15);
+    let mut draw = Rng(0x9e37_79b9_7f4a_7c15);
     let sets = selections(&mut draw);
     let mut params = mf62_like();
     for (name, value) in [("PHY1", 0.003), ("PVY1", 0.02), ("QDZ6", 0.004)] {
@@ -1236,7 +1223,7 @@ fn selected_outputs_are_bit_identical_to_the_full_evaluation() {
 
 #[test]
 fn columns_hold_the_selected_outputs_of_every_point_whatever_the_split() {
-    let mut draw = Uniform(12345);
+    let mut draw = Rng(12345);
     let points = random_points(&mut draw, 1100); // more than one chunk of 256 on 2 or 3 threads
     let column = |f: fn(&Input) -> f64| points.iter().map(f).collect::<Vec<f64>>();
     let (fz, kappa, alpha, gamma) = (

@@ -4,23 +4,7 @@
 
 use super::math;
 use super::{Lanes, Mask, W};
-
-/// A small xorshift generator, so the sample is the same on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-
-    /// Uniform in [lo, hi).
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
-    }
-}
+use crate::test_rng::Rng;
 
 /// Distance in units in the last place between `ours` and the libm value `exact`: NaN must meet NaN, an
 /// infinity the same infinity; finite values count the representable numbers between them.

@@ -8,6 +8,7 @@ use super::super::{BatchInput, Input, Model, Options, Outputs, N_OUTPUTS, OUTPUT
 use super::{covers, evaluate_columns, evaluate_rows, Job};
 use crate::params::Params;
 use crate::simd::{Lanes, W};
+use crate::test_rng::Rng;
 use crate::tir::parse_tir;
 
 /// Relative tolerance of every kernel output against the scalar path (docs/simd.md#agreement).
@@ -66,31 +67,6 @@ fn covered_options() -> Vec<Options> {
         }
     }
     all
-}
-
-/// A small xorshift generator, so the points are the same on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
-    }
-
-    /// One of `values`, or (with probability `p_typical`) uniform in `typical`.
-    fn pick(&mut self, p_typical: f64, typical: (f64, f64), values: &[f64]) -> f64 {
-        if self.uniform(0.0, 1.0) < p_typical {
-            self.uniform(typical.0, typical.1)
-        } else {
-            values[(self.next() % values.len() as u64) as usize]
-        }
-    }
 }
 
 /// `n` operating points of every kind, as columns (fz, kappa, alpha, gamma, phit, vx, p, omega).
