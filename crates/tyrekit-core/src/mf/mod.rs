@@ -57,8 +57,6 @@ pub use evaluate::{
 pub use outputs::{Outputs, UnknownOutput};
 pub use variant::{CamberInput, Formulation, Options, PlyConicity, SlipAngleInput, Variant};
 
-use crate::simd::Lanes;
-
 /// One operating point, ISO-W contact-point axes, SI units.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Input {
@@ -106,11 +104,11 @@ macro_rules! outputs {
         /// [`Output`] over [`Lanes`]: the outputs of one chunk of the batch kernel (docs/simd.md), a lane per
         /// point.
         #[derive(Debug, Clone, Copy)]
-        pub(crate) struct OutputLanes {
+        pub(crate) struct OutputLanes<Lanes> {
             $( pub $field: Lanes, )*
         }
 
-        impl OutputLanes {
+        impl<Lanes: Copy> OutputLanes<Lanes> {
             /// The fields in [`OUTPUT_NAMES`] order.
             pub(crate) fn to_array(self) -> [Lanes; N_OUTPUTS] {
                 [$( self.$field, )*]

@@ -1,4 +1,4 @@
-//! Vector math over [`Lanes`]: atan, sin, cos, tan, exp, ln, pow and cbrt, branch-free, with the NaN and
+//! Vector math over [`Lanes`] (one source, compiled over each implementation of the lanes): atan, sin, cos, tan, exp, ln, pow and cbrt, branch-free, with the NaN and
 //! infinity semantics of the f64 functions of `std` (libm). The forms are those of the Cephes library
 //! (S. L. Moshier, *Methods and Programs for Mathematical Functions*, 1989): a range reduction, then a rational
 //! or polynomial approximation on the reduced range; every branch of the scalar code is a select, so one
@@ -211,15 +211,17 @@ fn tan1(x: f64) -> f64 {
 /// `f` of the lanes, with libm's `exact` for those beyond [`TRIG_MAX`] (and inf, NaN).
 #[inline(always)]
 fn trig(x: Lanes, f: impl Fn(f64) -> f64, exact: impl Fn(f64) -> f64) -> Lanes {
-    let mut y = x.map(|v| f(v.abs().min(TRIG_MAX).copysign(v)));
-    if !x.abs().lt(TRIG_MAX).all() {
-        for (out, v) in y.0.iter_mut().zip(x.0) {
-            if v.abs() >= TRIG_MAX || v.is_nan() {
-                *out = exact(v);
-            }
+    let y = x.map(|v| f(v.abs().min(TRIG_MAX).copysign(v)));
+    if x.abs().lt(TRIG_MAX).all() {
+        return y;
+    }
+    let mut y = y.to_array();
+    for (out, v) in y.iter_mut().zip(x.to_array()) {
+        if v.abs() >= TRIG_MAX || v.is_nan() {
+            *out = exact(v);
         }
     }
-    y
+    Lanes::from_array(y)
 }
 
 /// sin of every lane.

@@ -1,9 +1,10 @@
 //! The vector math against libm (the f64 functions of `std`) over the whole domain: dense sweeps of the ranges
 //! the model uses, logarithmic sweeps over every binade of both signs, random bit patterns, and the special
-//! values. The maximum errors found are those of docs/simd.md#accuracy.
+//! values. The maximum errors found are those of docs/simd.md#accuracy. One source, compiled for each
+//! implementation of the lanes; a test of lanes the CPU cannot run says so and checks nothing.
 
 use super::math;
-use super::{Lanes, Mask, W};
+use super::{available, Lanes, W};
 use crate::test_rng::Rng;
 
 /// Distance in units in the last place between `ours` and the libm value `exact`: NaN must meet NaN, an
@@ -66,7 +67,7 @@ fn max_ulps(xs: &[f64], ours: impl Fn(Lanes) -> Lanes, exact: impl Fn(f64) -> f6
     let mut worst = (0.0, f64::NAN);
     for chunk in xs.chunks(W) {
         let y = ours(Lanes::load(chunk, 0.5));
-        for (&x, &v) in chunk.iter().zip(&y.0) {
+        for (&x, &v) in chunk.iter().zip(&y.to_array()) {
             let e = ulps(v, exact(x));
             if e > worst.0 || worst.1.is_nan() && e == worst.0 {
                 worst = (e, x);
@@ -83,9 +84,24 @@ fn check(
     ours: impl Fn(Lanes) -> Lanes,
     exact: impl Fn(f64) -> f64,
 ) {
+    if !runs() {
+        return;
+    }
     let (e, at) = max_ulps(&arguments(dense), ours, exact);
     eprintln!("{name}: max {e} ulp at {at:e}");
     assert!(e <= bound, "{name}: {e} ulp at {at:e}");
+}
+
+/// Whether the CPU runs the lanes under test; if not, says so.
+fn runs() -> bool {
+    let yes = available();
+    if !yes {
+        eprintln!(
+            "{}: this CPU cannot run these lanes, not tested",
+            module_path!()
+        );
+    }
+    yes
 }
 
 #[test]
@@ -110,13 +126,16 @@ fn exp_and_ln_are_within_their_bounds_of_libm() {
 
 #[test]
 fn pow_is_within_its_bound_of_libm() {
+    if !runs() {
+        return;
+    }
     let mut rng = Rng(12345);
     let mut worst = 0.0f64;
     for _ in 0..200_000 {
         let y = rng.uniform(-4.0, 4.0);
-        let x = Lanes(std::array::from_fn(|_| rng.uniform(0.0, 3.0)));
+        let x = Lanes::from_array(std::array::from_fn(|_| rng.uniform(0.0, 3.0)));
         let ours = math::pow(x, y);
-        for (&a, &v) in x.0.iter().zip(&ours.0) {
+        for (&a, &v) in x.to_array().iter().zip(&ours.to_array()) {
             let e = ulps(v, a.powf(y));
             let allowed = 2.0 + 2.0 * (y * a.ln()).abs();
             assert!(e <= allowed, "pow({a}, {y}): {e} ulp");
@@ -139,7 +158,7 @@ fn pow_is_within_its_bound_of_libm() {
     for y in [0.0, 1.0, 2.0, 3.0, -1.0, -2.0, -3.0, 0.5, -0.5, 0.85, 1e300] {
         for chunk in specials.chunks(W) {
             let ours = math::pow(Lanes::load(chunk, 1.0), y);
-            for (&a, &v) in chunk.iter().zip(&ours.0) {
+            for (&a, &v) in chunk.iter().zip(&ours.to_array()) {
                 let exact = a.powf(y);
                 let allowed = 2.0 + 2.0 * (y * a.abs().ln()).abs();
                 let e = ulps(v, exact);
@@ -154,13 +173,109 @@ fn pow_is_within_its_bound_of_libm() {
 
 #[test]
 fn masks_select_lane_by_lane() {
-    let a = Lanes(std::array::from_fn(|i| i as f64));
+    if !runs() {
+        return;
+    }
+    let a = Lanes::from_array(std::array::from_fn(|i| i as f64));
     let m = a.lt(3.0);
-    assert_eq!(m, Mask(std::array::from_fn(|i| i < 3)));
+    assert_eq!(m.to_array(), std::array::from_fn(|i| i < 3));
     let s = m.select(a, -1.0);
     assert_eq!(
-        s.0,
+        s.to_array(),
         std::array::from_fn(|i| if i < 3 { i as f64 } else { -1.0 })
     );
     assert!(m.any() && !m.all() && m.or(!m).all() && !m.and(!m).any());
+}
+
+#[test]
+fn loads_and_stores_take_only_the_slice() {
+    if !runs() {
+        return;
+    }
+    let x: Vec<f64> = (0..11).map(f64::from).collect();
+    assert_eq!(
+        Lanes::load(&x, -1.0).to_array(),
+        std::array::from_fn(|i| i as f64)
+    );
+    let tail = Lanes::load(&x[8..], -1.0).to_array();
+    assert_eq!(tail, [8.0, 9.0, 10.0, -1.0, -1.0, -1.0, -1.0, -1.0]);
+    let mut out = [0.5; 11];
+    Lanes::splat(2.0).store(&mut out[5..]);
+    assert_eq!(out, [0.5, 0.5, 0.5, 0.5, 0.5, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0]);
+    Lanes::splat(3.0).store(&mut out[..8]);
+    assert_eq!(out, [3.0, 3.0, 3.0, 3.0, 3.0, 3.0, 3.0, 3.0, 2.0, 2.0, 2.0]);
+}
+
+#[test]
+fn comparisons_min_max_and_signs_treat_nan_as_f64_does() {
+    if !runs() {
+        return;
+    }
+    let specials = [
+        f64::NAN,
+        -1.5,
+        -0.0,
+        0.0,
+        2.0,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        1e-310,
+    ];
+    let x = Lanes::from_array(specials);
+    for y in specials {
+        let yl = Lanes::splat(y);
+        let pairs = [
+            (x.min(y).to_array(), specials.map(|v| v.min(y))),
+            (x.max(y).to_array(), specials.map(|v| v.max(y))),
+            (yl.min(x).to_array(), specials.map(|v| y.min(v))),
+            (yl.max(x).to_array(), specials.map(|v| y.max(v))),
+            (
+                x.clamp(-1.0, 1.0).to_array(),
+                specials.map(|v| v.clamp(-1.0, 1.0)),
+            ),
+            (
+                x.sgn().to_array(),
+                specials.map(|v| {
+                    if v > 0.0 {
+                        1.0
+                    } else if v < 0.0 {
+                        -1.0
+                    } else {
+                        0.0
+                    }
+                }),
+            ),
+            (
+                x.sgn_plus().to_array(),
+                specials.map(|v| if v >= 0.0 { 1.0 } else { -1.0 }),
+            ),
+            ((-x).to_array(), specials.map(|v| -v)),
+            (x.abs().to_array(), specials.map(f64::abs)),
+        ];
+        for (ours, exact) in pairs {
+            for (a, b) in ours.iter().zip(&exact) {
+                assert!(
+                    a == b || a.is_nan() && b.is_nan(),
+                    "{ours:?} against {exact:?}"
+                );
+            }
+        }
+        let masks = [
+            (x.lt(y), specials.map(|v| v < y)),
+            (x.le(y), specials.map(|v| v <= y)),
+            (x.gt(y), specials.map(|v| v > y)),
+            (x.ge(y), specials.map(|v| v >= y)),
+            (x.eq(y), specials.map(|v| v == y)),
+            (x.ne(y), specials.map(|v| v != y)),
+            (x.is_finite(), specials.map(f64::is_finite)),
+        ];
+        for (ours, exact) in masks {
+            assert_eq!(ours.to_array(), exact, "against {y}");
+        }
+    }
+    let neg = (-x).to_array();
+    assert!(
+        neg[2].is_sign_positive() && neg[3].is_sign_negative(),
+        "-(+-0) flips the sign bit"
+    );
 }

@@ -5,12 +5,12 @@
 //! (`Forms`, `Options`) stay branches. Without turn slip every zeta factor is 1 (docs/errata.md#zeta-off): a
 //! product with it is left out (it is exact), a sum keeps it, as the scalar order of operations does.
 
-use super::super::evaluate::Model;
-use super::super::variant::{CamberInput, SlipAngleInput};
-use super::super::vertical::RHO_AT_ZERO_LOAD;
-use super::super::{rolling_radius, EPS};
-use crate::simd::math::{atan, cbrt, cos, exp, pow, sin, tan};
-use crate::simd::{Lanes, Mask};
+use super::simd::math::{atan, cbrt, cos, exp, pow, sin, tan};
+use super::simd::{Lanes, Mask};
+use crate::mf::evaluate::Model;
+use crate::mf::variant::{CamberInput, SlipAngleInput};
+use crate::mf::vertical::RHO_AT_ZERO_LOAD;
+use crate::mf::{rolling_radius, EPS};
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, PI};
 
 /// The inputs of one chunk, every lane an operating point (finite numbers).
@@ -354,10 +354,11 @@ pub(super) fn lateral_pure(m: &Model, pt: &Point, flat: bool) -> PureLateral {
     let kya_prime = kya + EPS * kya.sgn_plus(); // (4.E39)
     let zeta4 = 1.0 - 0.0 * svyg / kya_prime; // (4.84) with S_Hy_phi = 0, zeta_0 = 1
     let camber_shift = (camber_stiffness(m, pt) * gamma_shift - svyg) / kya_prime; // (4.E27), docs/errata.md#eq-4e27
-    let dsvy = m.ply.map_or(Lanes::splat(0.0), |e| {
-        fz * ((e.pvy1 + e.pvy2 * dfz) - (p.PVY3 + p.PVY4 * dfz) * e.eq.gamma_con)
-    }); // (4.120), (4.121)
-        // (4.E27), (4.81), (4.121), docs/inputs-and-limits.md#low-speed
+    let dsvy = match m.ply {
+        Some(e) => fz * ((e.pvy1 + e.pvy2 * dfz) - (p.PVY3 + p.PVY4 * dfz) * e.eq.gamma_con),
+        None => Lanes::splat(0.0),
+    }; // (4.120), (4.121)
+       // (4.E27), (4.81), (4.121), docs/inputs-and-limits.md#low-speed
     let shy =
         ((p.PHY1 + p.PHY2 * dfz) * p.LHY + camber_shift + zeta4 - 1.0 - dsvy / kya_prime) * pt.ws;
     let svy = (fz * (p.PVY1 + p.PVY2 * dfz) * p.LVY * pt.lmuy_prime + svyg + dsvy) * pt.ws; // (4.E29), (4.120)

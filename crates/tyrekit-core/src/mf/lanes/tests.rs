@@ -7,7 +7,7 @@ use super::super::variant::{CamberInput, Formulation, PlyConicity, SlipAngleInpu
 use super::super::{BatchInput, Input, Model, Options, Outputs, N_OUTPUTS, OUTPUT_NAMES};
 use super::{covers, evaluate_columns, evaluate_rows, Job};
 use crate::params::Params;
-use crate::simd::{Lanes, W};
+use crate::simd::W;
 use crate::test_rng::Rng;
 use crate::tir::parse_tir;
 
@@ -209,10 +209,10 @@ fn kernel_matches_the_scalar_path_for_every_covered_option() {
     assert!(far <= REL_FAR, "{far:e} at {at_far}");
 }
 
-/// Every output of points `0 .. n` of `inputs` through `entry` (one of the kernel's compiled forms of
-/// [`super::chunks`]), a row per point.
+/// Every output of points `0 .. n` of `inputs` through `entry` (one of the kernel's compiled forms of the chunk
+/// loop), a row per point.
 fn rows_through(
-    entry: impl Fn(&Job, &mut dyn FnMut(usize, &[Lanes; N_OUTPUTS])),
+    entry: impl Fn(&Job, &mut dyn FnMut(usize, &[[f64; W]; N_OUTPUTS])),
     model: &Model,
     inputs: &BatchInput,
     n: usize,
@@ -229,7 +229,7 @@ fn rows_through(
     entry(&job, &mut |from, chunk| {
         for (i, row) in rows[from..].iter_mut().take(W).enumerate() {
             for (value, output) in row.iter_mut().zip(chunk) {
-                *value = output.0[i];
+                *value = output[i];
             }
         }
     });
@@ -255,11 +255,27 @@ fn every_dispatch_path_gives_the_same_bits() {
             let inputs = batch(&c, false);
             let mut dispatched = vec![[0.0; N_OUTPUTS]; n];
             evaluate_rows(&model, &inputs, 0, &mut dispatched);
-            let portable = rows_through(|job, store| super::chunks(job, store), &model, &inputs, n);
+            let portable = rows_through(
+                |job, store| super::portable::chunks(job, store),
+                &model,
+                &inputs,
+                n,
+            );
             assert!(
                 bits(&dispatched) == bits(&portable),
                 "{opts:?}: portable path"
             );
+            #[cfg(target_arch = "x86_64")]
+            if crate::simd::avx512::available() {
+                let avx512 = rows_through(
+                    // SAFETY: the CPU has AVX-512F and AVX-512DQ, checked just above.
+                    |job, store| unsafe { super::chunks_avx512(job, store) },
+                    &model,
+                    &inputs,
+                    n,
+                );
+                assert!(bits(&dispatched) == bits(&avx512), "{opts:?}: AVX-512 path");
+            }
             #[cfg(target_arch = "x86_64")]
             if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
                 let avx2 = rows_through(

@@ -1,0 +1,191 @@
+//! The chunk loop of the batch kernel over one implementation of the lanes (`super::simd`, docs/simd.md#design):
+//! one source, compiled into each backend module of `mf::lanes`.
+
+use super::equations::{self, Inputs};
+use super::simd::{Lanes, Mask};
+use crate::mf::evaluate::{Model, Needs};
+use crate::mf::lanes::{Job, Store};
+use crate::mf::{OutputLanes, Outputs, N_OUTPUTS};
+use crate::simd::W;
+
+/// The job's points, [`W`] at a time (the last chunk padded), each chunk's outputs handed to `store`. Inlined
+/// into each entry point so that it is compiled for that entry's features.
+#[inline(always)]
+pub(in crate::mf::lanes) fn chunks(job: &Job, mut store: impl Store) {
+    let &Job {
+        m,
+        inputs,
+        need,
+        start,
+        n,
+    } = job;
+    for from in (0..n).step_by(W) {
+        let at = start + from;
+        let to = start + n.min(from + W);
+        let column = |x: &[f64]| Lanes::load(&x[at..to], x[at]);
+        let omega = inputs.omega.map(column);
+        let x = Inputs {
+            fz: column(inputs.fz),
+            kappa: column(inputs.kappa),
+            alpha: column(inputs.alpha),
+            gamma: column(inputs.gamma),
+            phit: column(inputs.phit),
+            vx: column(inputs.vx),
+            p: column(inputs.p),
+            omega,
+        };
+        let mut valid = Mask::splat(true);
+        for v in [x.fz, x.kappa, x.alpha, x.gamma, x.phit, x.vx, x.p] {
+            valid = valid.and(v.is_finite());
+        }
+        if let Some(w) = omega {
+            valid = valid.and(w.is_finite());
+        }
+        if valid.all() {
+            store(from, &values(chunk(m, &x, need), Mask::splat(true)));
+        } else {
+            // A point that is no operating point is all NaN (docs/model.md#evaluation-order); it is evaluated
+            // at the nominal state instead, so that it changes nothing for the other lanes.
+            let at = |v: Lanes, nominal: f64| valid.select(v, nominal);
+            let p = &m.p;
+            let nominal = Inputs {
+                fz: at(x.fz, p.FNOMIN),
+                kappa: at(x.kappa, 0.0),
+                alpha: at(x.alpha, 0.0),
+                gamma: at(x.gamma, 0.0),
+                phit: at(x.phit, 0.0),
+                vx: at(x.vx, p.LONGVL),
+                p: at(x.p, p.NOMPRES),
+                omega: omega.map(|w| at(w, 0.0)),
+            };
+            store(from, &values(chunk(m, &nominal, need), valid));
+        }
+    }
+}
+
+/// The values of `outputs` where `valid` holds, NaN elsewhere. Loops rather than `array::map`, which LLVM may
+/// leave a call compiled without the entry point's features.
+#[inline(always)]
+fn values(outputs: OutputLanes<Lanes>, valid: Mask) -> [[f64; W]; N_OUTPUTS] {
+    let mut values = [[0.0; W]; N_OUTPUTS];
+    for (value, output) in values.iter_mut().zip(outputs.to_array()) {
+        *value = valid.select(output, f64::NAN).to_array();
+    }
+    values
+}
+
+/// `Model::work_out` of one chunk of operating points, a lane per point: what `need` asks for, the rest NaN.
+#[inline(always)]
+fn chunk(m: &Model, x: &Inputs, need: &Needs) -> OutputLanes<Lanes> {
+    let nan = Lanes::NAN;
+    let pt = equations::prepare(m, x);
+    let cz0 = equations::pressure_stiffness(m, &pt);
+    let (omega, re) = if need.omega {
+        equations::rolling_radius(m, &pt, cz0, x.omega)
+    } else {
+        (nan, nan)
+    };
+    let long = if need.long {
+        equations::longitudinal_pure(m, &pt)
+    } else {
+        equations::PureLongitudinal::NAN
+    };
+    let lat = if need.lat {
+        equations::lateral_pure(m, &pt, false)
+    } else {
+        equations::PureLateral::NAN
+    };
+    let fx = if need.fx {
+        equations::g_x_alpha(m, &pt) * long.fx0 // (4.E50)
+    } else {
+        nan
+    };
+    let (gyk, fy) = if need.fy {
+        let gyk = equations::g_y_kappa(m, &pt, pt.gamma_s);
+        (gyk, gyk * lat.fy0 + equations::s_vy_kappa(m, &pt, lat.muy)) // (4.E58)
+    } else {
+        (nan, nan)
+    };
+    let torque = if need.torque {
+        // F_y0 at gamma* = 0: F_y0 itself where every lane is upright (docs/mf-tyre-forms.md#fy-prime)
+        let flat = if equations::upright(&pt).all() {
+            lat
+        } else {
+            equations::lateral_pure(m, &pt, true)
+        };
+        let fy_prime = if m.forms.book_fy_prime {
+            equations::g_y_kappa(m, &pt, Lanes::splat(0.0)) * flat.fy0 // (4.E74)
+        } else {
+            gyk * flat.fy0 // docs/mf-tyre-forms.md#fy-prime
+        };
+        equations::aligning(m, &pt, &lat, fy_prime, long.kxk, fx, fy)
+    } else {
+        equations::Aligning::NAN
+    };
+    let mx = if need.asked.contains(Outputs::MX) {
+        equations::mx(m, &pt, fy)
+    } else {
+        nan
+    };
+    let my = if need.asked.contains(Outputs::MY) {
+        equations::my(m, &pt, fx)
+    } else {
+        nan
+    };
+    let (rho, rl, cz) = if need.vertical {
+        equations::deflection(m, &pt, omega, fx, fy)
+    } else {
+        (nan, nan, nan)
+    };
+    let (two_a, two_b) = if need.asked.intersects(Outputs::TWO_A | Outputs::TWO_B) {
+        equations::contact_patch(m, &pt, cz0)
+    } else {
+        (nan, nan)
+    };
+    let (cx, cy) = if need.carcass {
+        equations::carcass_stiffness(m, &pt)
+    } else {
+        (nan, nan)
+    };
+    let (sigmax, sigmay) = if need.asked.intersects(Outputs::SIGMAX | Outputs::SIGMAY) {
+        ((long.kxk / cx).abs(), (lat.kya / cy).abs()) // docs/outputs.md#relaxation
+    } else {
+        (nan, nan)
+    };
+    let muy = if m.opts.limits {
+        lat.muy.abs()
+    } else {
+        lat.muy
+    }; // docs/outputs.md#force-extras
+    OutputLanes {
+        fx,
+        fy,
+        fz: pt.fz_raw,
+        mx,
+        my,
+        mz: torque.mz,
+        kappa: pt.kappa_out,
+        alpha: x.vx.eq(0.0).select(0.0, x.alpha), // docs/outputs.md#outputs
+        gamma: x.gamma,
+        phit: pt.phit,
+        vx: x.vx,
+        p: pt.p,
+        re,
+        rho,
+        two_a,
+        t: torque.t,
+        mux: long.mux,
+        muy,
+        omega,
+        rl,
+        two_b,
+        mzr: torque.mzr,
+        cx,
+        cy,
+        cz,
+        kya: lat.kya,
+        sigmax,
+        sigmay,
+        kxk: long.kxk,
+    }
+}
