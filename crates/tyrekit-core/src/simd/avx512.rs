@@ -13,10 +13,6 @@
     reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
 )]
 #[path = "math.rs"]
-#[allow(
-    dead_code,
-    reason = "ln serves the kernel inside pow only; its tests call it as it is"
-)]
 pub mod math;
 #[cfg(test)]
 #[allow(

@@ -22,16 +22,47 @@ const MAGIC: f64 = 6755399441055744.0;
 /// Largest |x| that sin, cos and tan reduce themselves (docs/simd.md#accuracy).
 pub const TRIG_MAX: f64 = 1048576.0;
 
-/// Horner's scheme, highest coefficient first.
+/// The polynomial with coefficients `c`, highest first, by Estrin's scheme: neighbouring coefficients paired as
+/// c_2i + c_2i+1 x, the pairs paired with x^2, and so on, a chain of about log2(len) multiply-adds where Horner's
+/// scheme has len (docs/simd.md#polynomials). With `monic`, a leading coefficient 1 precedes `c` (Cephes' p1evl).
 #[inline(always)]
-fn poly(x: f64, c: &[f64]) -> f64 {
-    c.iter().fold(0.0, |acc, &k| acc * x + k)
+fn estrin(x: f64, c: &[f64], monic: bool) -> f64 {
+    let mut t = [0.0; 16];
+    let mut len = 0;
+    for &k in c.iter().rev() {
+        t[len] = k;
+        len += 1;
+    }
+    if monic {
+        t[len] = 1.0;
+        len += 1;
+    }
+    let mut power = x;
+    while len > 1 {
+        let half = len.div_ceil(2);
+        for i in 0..half {
+            t[i] = if 2 * i + 1 < len {
+                t[2 * i] + power * t[2 * i + 1]
+            } else {
+                t[2 * i]
+            };
+        }
+        len = half;
+        power = power * power;
+    }
+    t[0]
 }
 
-/// Horner's scheme with a leading coefficient 1, then `c` highest first (Cephes' p1evl).
+/// The polynomial with coefficients `c`, highest first.
+#[inline(always)]
+fn poly(x: f64, c: &[f64]) -> f64 {
+    estrin(x, c, false)
+}
+
+/// The polynomial with a leading coefficient 1, then `c` highest first (Cephes' p1evl).
 #[inline(always)]
 fn poly1(x: f64, c: &[f64]) -> f64 {
-    c.iter().fold(1.0, |acc, &k| acc * x + k)
+    estrin(x, c, true)
 }
 
 /// The nearest integer to `x` (|x| < 2^51) as f64 and as i64.
@@ -333,27 +364,28 @@ pub fn ln(x: Lanes) -> Lanes {
     x.map(ln1)
 }
 
-/// x^y with the special cases of libm's pow: x^0 = 1 = 1^y, a negative x to an integer power takes the sign
-/// of the power's parity, to any other power NaN; otherwise e^(y ln|x|).
-#[inline(always)]
-fn pow1(x: f64, y: f64) -> f64 {
-    let r = exp1(y * ln1(x.abs()));
-    let integer = y == y.trunc();
-    let odd = integer && (y * 0.5) != (y * 0.5).trunc();
-    let r = if x.is_sign_negative() && odd { -r } else { r };
-    if y == 0.0 || x == 1.0 {
-        1.0
-    } else if x < 0.0 && !integer {
-        f64::NAN
-    } else {
-        r
-    }
-}
-
-/// Every lane to the power `y`.
+/// Every lane to the power `y`, with the special cases of libm's pow: x^0 = 1 = 1^y, a negative x to an integer
+/// power takes the sign of the power's parity, to any other power NaN; otherwise e^(y ln|x|). What depends on
+/// `y` alone is decided once, so that the lanes are three vectorised loops (ln, exp, the signs).
 #[inline(always)]
 pub fn pow(x: Lanes, y: f64) -> Lanes {
-    x.zip(Lanes::splat(y), pow1)
+    if y == 0.0 {
+        return Lanes::splat(1.0);
+    }
+    let integer = y == y.trunc();
+    let odd = integer && (y * 0.5) != (y * 0.5).trunc();
+    let r = exp(y * ln(x.abs()));
+    let r = if odd {
+        x.zip(r, |v, r| if v.is_sign_negative() { -r } else { r })
+    } else {
+        r
+    };
+    let r = if integer {
+        r
+    } else {
+        x.lt(0.0).select(f64::NAN, r)
+    };
+    x.eq(1.0).select(1.0, r)
 }
 
 /// 2^600, 2^-600, 2^200 and 2^-200: the scaling of [`cbrt1`] into the range where y^3 neither overflows nor
