@@ -15,6 +15,7 @@ Prints the sample counts, the wall time and cost of each stage, the total, and t
 from __future__ import annotations
 
 import argparse
+import sys
 import tempfile
 import time
 import warnings
@@ -30,33 +31,15 @@ from tyrekit.fit.fitter import fit as run_fit
 from tyrekit.fit.quality import summarise
 from tyrekit.fit.synthetic import synthetic_run
 
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
+from test_fit_rig import fs_tyre  # noqa: E402  (the Formula Student tyre of the rig tests, one definition)
+
 DEFAULT_TIR = Path(__file__).resolve().parent.parent / "examples" / "MagicFormula61_Parameters.tir"
-
-
-FS_TYRE = (
-    Path(__file__).resolve().parent.parent / "crates" / "tyrekit-core" / "tests" / "data" / "tir" / "FSAE_Defaults.tir"
-)
-FS_CHANGES = {
-    "UNLOADED_RADIUS": 0.2032,
-    "RIM_WIDTH": 0.1778,
-    "FNOMIN": 1100.0,
-    "VERTICAL_STIFFNESS": 150e3,
-    "PKX2": -10.0,
-    "PKY1": -60.0,
-    "QSX3": 0.02,
-    "DREFF": -0.15,
-    "BREFF": 100.0,
-    "FREFF": 1.0,
-}
-"""The Formula Student tyre of tests/test_fit_rig.py: FSAE defaults resized to a 16x7.5-10."""
 
 
 def rig(tir: Optional[str]) -> None:
     """Time reading, conditioning and fitting the full-size rig-like pair, as ``tyrekit fit`` does."""
-    truth = tyrekit.read_tir(tir or FS_TYRE)
-    if tir is None:
-        for key, value in FS_CHANGES.items():
-            truth.params[key] = value
+    truth = tyrekit.read_tir(tir) if tir else fs_tyre()
     with tempfile.TemporaryDirectory() as folder:
         files = [Path(folder) / "cornering.mat", Path(folder) / "drive_brake.mat"]
         fit.write_ttc_mat(fit.rig_cornering(truth, seed=1), files[0])
