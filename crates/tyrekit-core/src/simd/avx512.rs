@@ -6,7 +6,7 @@
 //! `is_x86_feature_detected!` found both (the kernel's AVX-512 entry point, docs/simd.md#dispatch, and tests
 //! that check first). Inlined into a function compiled with those features, an operation is its instructions;
 //! called from elsewhere it is a call of the intrinsic, correct but slow. Every operation rounds as its f64
-//! counterpart does, so the bits are those of the portable lanes.
+//! counterpart does (`mul_add` as `f64::mul_add`), so the bits are those of the portable lanes.
 
 #[allow(
     clippy::duplicate_mod,
@@ -24,11 +24,13 @@ mod tests;
 
 use super::W;
 use std::arch::x86_64::{
-    __m512d, __mmask8, _mm512_abs_pd, _mm512_add_pd, _mm512_cmp_pd_mask, _mm512_div_pd,
-    _mm512_loadu_pd, _mm512_mask_blend_pd, _mm512_mask_loadu_pd, _mm512_mask_storeu_pd,
-    _mm512_max_pd, _mm512_min_pd, _mm512_mul_pd, _mm512_set1_pd, _mm512_sqrt_pd, _mm512_storeu_pd,
-    _mm512_sub_pd, _mm512_xor_pd, _CMP_EQ_OQ, _CMP_GE_OQ, _CMP_GT_OQ, _CMP_LE_OQ, _CMP_LT_OQ,
-    _CMP_NEQ_UQ, _CMP_UNORD_Q,
+    __m512d, __mmask8, _mm512_abs_pd, _mm512_add_pd, _mm512_and_pd, _mm512_andnot_pd,
+    _mm512_castpd_si512, _mm512_cmp_pd_mask, _mm512_div_pd, _mm512_fmadd_pd, _mm512_getexp_pd,
+    _mm512_getmant_pd, _mm512_loadu_pd, _mm512_mask_blend_pd, _mm512_mask_loadu_pd,
+    _mm512_mask_storeu_pd, _mm512_max_pd, _mm512_min_pd, _mm512_mul_pd, _mm512_or_pd,
+    _mm512_scalef_pd, _mm512_set1_epi64, _mm512_set1_pd, _mm512_sqrt_pd, _mm512_storeu_pd,
+    _mm512_sub_pd, _mm512_test_epi64_mask, _mm512_xor_pd, _CMP_EQ_OQ, _CMP_GE_OQ, _CMP_GT_OQ,
+    _CMP_LE_OQ, _CMP_LT_OQ, _CMP_NEQ_UQ, _CMP_UNORD_Q, _MM_MANT_NORM_P5_1, _MM_MANT_SIGN_ZERO,
 };
 use std::ops::{Add, Div, Mul, Neg, Not, Sub};
 
@@ -139,6 +141,48 @@ impl Lanes {
     #[inline(always)]
     pub fn abs(self) -> Lanes {
         Lanes(avx512!(_mm512_abs_pd(self.0)))
+    }
+
+    /// Lane-wise `self * b + c` with one rounding, `f64::mul_add`.
+    #[inline(always)]
+    pub fn mul_add(self, b: impl Into<Lanes>, c: impl Into<Lanes>) -> Lanes {
+        Lanes(avx512!(_mm512_fmadd_pd(self.0, b.into().0, c.into().0)))
+    }
+
+    /// Lane-wise `f64::copysign`: the magnitude of `self` with the sign of `sign`.
+    #[inline(always)]
+    pub fn copysign(self, sign: Lanes) -> Lanes {
+        let bit = avx512!(_mm512_set1_pd(-0.0));
+        Lanes(avx512!(_mm512_or_pd(
+            _mm512_andnot_pd(bit, self.0),
+            _mm512_and_pd(bit, sign.0)
+        )))
+    }
+
+    /// (m, e) with every positive finite lane = m 2^e, 1/2 <= m < 1, subnormal lanes too (`vgetmantpd`,
+    /// `vgetexppd`); unspecified elsewhere.
+    #[inline(always)]
+    pub fn frexp(self) -> (Lanes, Lanes) {
+        let m = avx512!(_mm512_getmant_pd::<_MM_MANT_NORM_P5_1, _MM_MANT_SIGN_ZERO>(
+            self.0
+        ));
+        let e = avx512!(_mm512_getexp_pd(self.0));
+        (Lanes(m), Lanes(e) + 1.0)
+    }
+
+    /// Lanes whose bit pattern has a bit of `bits` set.
+    #[inline(always)]
+    pub fn has_bits(self, bits: u64) -> Mask {
+        Mask(avx512!(_mm512_test_epi64_mask(
+            _mm512_castpd_si512(self.0),
+            _mm512_set1_epi64(bits as i64)
+        )))
+    }
+
+    /// Lane-wise `self * 2^n` for integer lanes `n`, rounded once (`vscalefpd`).
+    #[inline(always)]
+    pub fn scale(self, n: Lanes) -> Lanes {
+        Lanes(avx512!(_mm512_scalef_pd(self.0, n.0)))
     }
 
     #[inline(always)]

@@ -1,9 +1,11 @@
-//! Vector math over [`Lanes`] (one source, compiled over each implementation of the lanes): atan, sin, cos, tan, exp, ln, pow and cbrt, branch-free, with the NaN and
-//! infinity semantics of the f64 functions of `std` (libm). The forms are those of the Cephes library
-//! (S. L. Moshier, *Methods and Programs for Mathematical Functions*, 1989): a range reduction, then a rational
-//! or polynomial approximation on the reduced range; every branch of the scalar code is a select, so one
-//! element function serves all lanes and LLVM vectorises it. The measured accuracy against libm is in
-//! docs/simd.md#accuracy. sqrt is the hardware instruction (correctly rounded).
+//! Vector math over [`Lanes`]: atan, sin, cos, tan, exp, ln, pow and cbrt, branch-free, with the NaN and infinity
+//! semantics of the f64 functions of `std` (libm); one source, compiled over each implementation of the lanes.
+//! The forms are those of the Cephes library (S. L. Moshier, *Methods and Programs for Mathematical Functions*,
+//! 1989): a range reduction, then a rational or polynomial approximation on the reduced range, every branch of
+//! the scalar code a select. atan, sin, cos, tan and exp are written in lane operations, their polynomials and
+//! reductions in fused multiply-adds (docs/simd.md#fma); ln and cbrt are element functions mapped over the lanes,
+//! which LLVM vectorises. The measured accuracy against libm is in docs/simd.md#accuracy. sqrt is the hardware
+//! instruction (correctly rounded).
 //!
 //! sin, cos and tan reduce by multiples of pi/2 in three parts, exact for |x| < [`TRIG_MAX`]; a lane beyond that
 //! (or inf, NaN) takes the libm function, in a branch that a chunk of ordinary arguments never enters.
@@ -13,76 +15,68 @@
 )]
 
 use super::Lanes;
-use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, LOG2_E};
-
-/// 1.5 * 2^52: (x + MAGIC) - MAGIC rounds x to the nearest integer (ties to even) for |x| < 2^51, and the low bits
-/// of x + MAGIC hold that integer.
-const MAGIC: f64 = 6755399441055744.0;
+use crate::simd::MAGIC;
+use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, FRAC_PI_4, LOG2_E};
 
 /// Largest |x| that sin, cos and tan reduce themselves (docs/simd.md#accuracy).
 pub const TRIG_MAX: f64 = 1048576.0;
 
-/// The polynomial with coefficients `c`, highest first, by Estrin's scheme: neighbouring coefficients paired as
-/// c_2i + c_2i+1 x, the pairs paired with x^2, and so on, a chain of about log2(len) multiply-adds where Horner's
-/// scheme has len (docs/simd.md#polynomials). With `monic`, a leading coefficient 1 precedes `c` (Cephes' p1evl).
+/// The polynomial with coefficients `c` (at most 16), highest first, by Estrin's scheme: neighbouring
+/// coefficients paired as c_2i x + c_2i+1 from the constant term up, the pairs paired with x^2, and so on, a chain
+/// of about log2(len) multiply-adds where Horner's scheme has len (docs/simd.md#polynomials). Cephes' p1evl, a
+/// leading coefficient 1, is a `c` that starts with 1.
 #[inline(always)]
-fn estrin(x: f64, c: &[f64], monic: bool) -> f64 {
-    let mut t = [0.0; 16];
-    let mut len = 0;
-    for &k in c.iter().rev() {
-        t[len] = k;
-        len += 1;
-    }
-    if monic {
-        t[len] = 1.0;
-        len += 1;
-    }
-    let mut power = x;
-    while len > 1 {
-        let half = len.div_ceil(2);
-        for i in 0..half {
-            t[i] = if 2 * i + 1 < len {
-                t[2 * i] + power * t[2 * i + 1]
-            } else {
-                t[2 * i]
-            };
-        }
-        len = half;
-        power = power * power;
-    }
-    t[0]
+fn poly(x: Lanes, c: &[f64]) -> Lanes {
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    estrin16(c, x, x2, x4, x4 * x4)
 }
 
-/// The polynomial with coefficients `c`, highest first.
+/// [`poly`] of up to 2 coefficients.
 #[inline(always)]
-fn poly(x: f64, c: &[f64]) -> f64 {
-    estrin(x, c, false)
+fn estrin2(c: &[f64], x: Lanes) -> Lanes {
+    match c {
+        [k] => Lanes::splat(*k),
+        [a, b] => x.mul_add(*a, *b),
+        _ => unreachable!("estrin2 takes 1 or 2 coefficients"),
+    }
 }
 
-/// The polynomial with a leading coefficient 1, then `c` highest first (Cephes' p1evl).
+/// [`poly`] of up to 4 coefficients: the high ones times x^2 plus the last two.
 #[inline(always)]
-fn poly1(x: f64, c: &[f64]) -> f64 {
-    estrin(x, c, true)
+fn estrin4(c: &[f64], x: Lanes, x2: Lanes) -> Lanes {
+    if c.len() <= 2 {
+        return estrin2(c, x);
+    }
+    let (high, low) = c.split_at(c.len() - 2);
+    x2.mul_add(estrin2(high, x), estrin2(low, x))
 }
 
-/// The nearest integer to `x` (|x| < 2^51) as f64 and as i64.
+/// [`poly`] of up to 8 coefficients: the high ones times x^4 plus the last four.
 #[inline(always)]
-fn round_int(x: f64) -> (f64, i64) {
+fn estrin8(c: &[f64], x: Lanes, x2: Lanes, x4: Lanes) -> Lanes {
+    if c.len() <= 4 {
+        return estrin4(c, x, x2);
+    }
+    let (high, low) = c.split_at(c.len() - 4);
+    x4.mul_add(estrin4(high, x, x2), estrin4(low, x, x2))
+}
+
+/// [`poly`] of up to 16 coefficients: the high ones times x^8 plus the last eight.
+#[inline(always)]
+fn estrin16(c: &[f64], x: Lanes, x2: Lanes, x4: Lanes, x8: Lanes) -> Lanes {
+    if c.len() <= 8 {
+        return estrin8(c, x, x2, x4);
+    }
+    let (high, low) = c.split_at(c.len() - 8);
+    x8.mul_add(estrin8(high, x, x2, x4), estrin8(low, x, x2, x4))
+}
+
+/// The nearest integer to every lane (|x| < 2^51) as f64, and x + [`MAGIC`], whose low bits hold it.
+#[inline(always)]
+fn round_int(x: Lanes) -> (Lanes, Lanes) {
     let t = x + MAGIC;
-    let n = (t.to_bits() as i64).wrapping_sub(MAGIC.to_bits() as i64);
-    (t - MAGIC, n)
-}
-
-/// 2^k for -1022 <= k <= 1023.
-#[inline(always)]
-fn pow2(k: i64) -> f64 {
-    f64::from_bits((k.wrapping_add(1023) as u64) << 52)
-}
-
-/// `magnitude` with the sign of `sign`.
-#[inline(always)]
-fn with_sign(magnitude: f64, sign: f64) -> f64 {
-    magnitude.copysign(sign)
+    (t - MAGIC, t)
 }
 
 /// g(z) = (arctan(sqrt z)/sqrt z - 1)/z on 0 <= z <= tan^2(pi/8), highest power first: the interpolating
@@ -108,45 +102,22 @@ const TP8: f64 = 0.41421356237309504880;
 /// pi/2 - FRAC_PI_2: the bits of pi/2 beyond the f64.
 const MOREBITS: f64 = 6.123233995736765886130E-17;
 
-/// arctan x: reduced to |t| <= tan(pi/8) as in Cephes atan, by t = -1/x above tan(3 pi/8) and t = (x-1)/(x+1)
-/// above tan(pi/8) (Cephes: 0.66), then t + t^3 g(t^2) with the polynomial [`ATAN_G`] (one division in all, where Cephes' rational form
-/// takes two).
-#[inline(always)]
-fn atan1(x: f64) -> f64 {
-    let a = x.abs();
-    let big = a > T3P8;
-    let mid = !big && a > TP8;
-    let num = if big {
-        -1.0
-    } else if mid {
-        a - 1.0
-    } else {
-        a
-    };
-    let den = if big {
-        a
-    } else if mid {
-        a + 1.0
-    } else {
-        1.0
-    };
-    let t = num / den;
-    let (base, more) = if big {
-        (FRAC_PI_2, MOREBITS)
-    } else if mid {
-        (FRAC_PI_4, 0.5 * MOREBITS)
-    } else {
-        (0.0, 0.0)
-    };
-    let z = t * t;
-    let r = t * (z * poly(z, &ATAN_G)) + t;
-    with_sign(base + (r + more), x)
-}
-
-/// arctan of every lane.
+/// arctan of every lane: reduced to |t| <= tan(pi/8) as in Cephes atan, by t = -1/x above tan(3 pi/8) and
+/// t = (x-1)/(x+1) above tan(pi/8) (Cephes: 0.66), then t + t^3 g(t^2) with the polynomial [`ATAN_G`] (one
+/// division in all, where Cephes' rational form takes two).
 #[inline(always)]
 pub fn atan(x: Lanes) -> Lanes {
-    x.map(atan1)
+    let a = x.abs();
+    let big = a.gt(T3P8);
+    let mid = a.gt(TP8).and(!big);
+    let num = big.select(-1.0, mid.select(a - 1.0, a));
+    let den = big.select(a, mid.select(a + 1.0, 1.0));
+    let t = num / den;
+    let base = big.select(FRAC_PI_2, mid.select(FRAC_PI_4, 0.0));
+    let more = big.select(MOREBITS, mid.select(0.5 * MOREBITS, 0.0));
+    let z = t * t;
+    let r = t.mul_add(z * poly(z, &ATAN_G), t);
+    (base + (r + more)).copysign(x)
 }
 
 /// pi/4 in three parts (Cephes sin.c): the first two exact in a product with an integer below 2^27.
@@ -170,45 +141,44 @@ const COS_C: [f64; 6] = [
     4.16666666666665929218E-2,
 ];
 
-/// |x| = q pi/2 + z with |z| <= pi/4: (z, q mod 4), for |x| < [`TRIG_MAX`].
+/// |x| = q pi/2 + z with |z| <= pi/4, for |x| < [`TRIG_MAX`]: z, and q + [`MAGIC`], whose bits 0 and 1 are those
+/// of q.
 #[inline(always)]
-fn reduce_pio2(a: f64, pio4: [f64; 3]) -> (f64, i64) {
-    let (q, qi) = round_int(a * std::f64::consts::FRAC_2_PI);
-    let y = q + q;
-    let z = ((a - y * pio4[0]) - y * pio4[1]) - y * pio4[2];
-    (z, qi & 3)
+fn reduce_pio2(a: Lanes, pio4: [f64; 3]) -> (Lanes, Lanes) {
+    let (q, bits) = round_int(a * FRAC_2_PI);
+    let y = q * -2.0;
+    let z = y.mul_add(pio4[0], a);
+    let z = y.mul_add(pio4[1], z);
+    (y.mul_add(pio4[2], z), bits)
 }
 
 /// sin z and cos z for |z| <= pi/4.
 #[inline(always)]
-fn sin_cos_kernel(z: f64) -> (f64, f64) {
+fn sin_cos_kernel(z: Lanes) -> (Lanes, Lanes) {
     let zz = z * z;
-    let s = z + z * zz * poly(zz, &SIN_C);
-    let c = 1.0 - 0.5 * zz + zz * zz * poly(zz, &COS_C);
+    let s = (z * zz).mul_add(poly(zz, &SIN_C), z);
+    let c = (zz * zz).mul_add(poly(zz, &COS_C), zz.mul_add(-0.5, 1.0));
     (s, c)
 }
 
 /// sin x for |x| < [`TRIG_MAX`] (Cephes sin).
 #[inline(always)]
-fn sin1(x: f64) -> f64 {
+fn sin_reduced(x: Lanes) -> Lanes {
     let (z, q) = reduce_pio2(x.abs(), [PIO4_1, PIO4_2, PIO4_3]);
     let (s, c) = sin_cos_kernel(z);
-    let r = if q & 1 == 1 { c } else { s };
-    let r = if q & 2 == 2 { -r } else { r };
-    with_sign(1.0, x) * r
+    let r = q.has_bits(1).select(c, s);
+    let r = q.has_bits(2).select(-r, r);
+    Lanes::splat(1.0).copysign(x) * r
 }
 
 /// cos x for |x| < [`TRIG_MAX`] (Cephes cos).
 #[inline(always)]
-fn cos1(x: f64) -> f64 {
+fn cos_reduced(x: Lanes) -> Lanes {
     let (z, q) = reduce_pio2(x.abs(), [PIO4_1, PIO4_2, PIO4_3]);
     let (s, c) = sin_cos_kernel(z);
-    let r = if q & 1 == 1 { s } else { c };
-    if (q + 1) & 2 == 2 {
-        -r
-    } else {
-        r
-    }
+    let r = q.has_bits(1).select(s, c);
+    // Negative where q mod 4 is 1 or 2: where bit 1 of q + 1 is set (q + MAGIC + 1 is exact).
+    (q + 1.0).has_bits(2).select(-r, r)
 }
 
 /// pi/4 in three parts for tan (Cephes tan.c).
@@ -222,7 +192,9 @@ const TAN_P: [f64; 3] = [
     1.15351664838587416140E6,
     -1.79565251976484877988E7,
 ];
-const TAN_Q: [f64; 4] = [
+/// Cephes' TAN_Q after its leading coefficient 1.
+const TAN_Q: [f64; 5] = [
+    1.0,
     1.36812963470692954678E4,
     -1.32089234440210967447E6,
     2.50083801823357915839E7,
@@ -231,18 +203,25 @@ const TAN_Q: [f64; 4] = [
 
 /// tan x for |x| < [`TRIG_MAX`] (Cephes tan): z + z^3 P(z^2)/Q(z^2) on |z| <= pi/4, -1/that in odd quadrants.
 #[inline(always)]
-fn tan1(x: f64) -> f64 {
+fn tan_reduced(x: Lanes) -> Lanes {
     let (z, q) = reduce_pio2(x.abs(), TAN_PIO4);
     let zz = z * z;
-    let t = z + z * (zz * poly(zz, &TAN_P) / poly1(zz, &TAN_Q));
-    let r = if q & 1 == 1 { -1.0 / t } else { t };
-    with_sign(1.0, x) * r
+    let t = z.mul_add(zz * poly(zz, &TAN_P) / poly(zz, &TAN_Q), z);
+    let r = q.has_bits(1).select(-1.0 / t, t);
+    Lanes::splat(1.0).copysign(x) * r
 }
 
-/// `f` of the lanes, with libm's `exact` for those beyond [`TRIG_MAX`] (and inf, NaN).
+/// The lanes clipped to |x| <= [`TRIG_MAX`], for the reduced forms (NaN lanes become TRIG_MAX).
 #[inline(always)]
-fn trig(x: Lanes, f: impl Fn(f64) -> f64, exact: impl Fn(f64) -> f64) -> Lanes {
-    let y = x.map(|v| f(v.abs().min(TRIG_MAX).copysign(v)));
+fn clipped(x: Lanes) -> Lanes {
+    x.abs().min(TRIG_MAX).copysign(x)
+}
+
+/// `y`, a function of the [`clipped`] lanes, with libm's `exact` for the lanes of `x` beyond [`TRIG_MAX`] (and inf,
+/// NaN). The reduced form is called before, not passed in: a function of lanes handed to a generic would be
+/// compiled without the entry point's features, every intrinsic in it a call (docs/simd.md#design).
+#[inline(always)]
+fn trig(x: Lanes, y: Lanes, exact: impl Fn(f64) -> f64) -> Lanes {
     if x.abs().lt(TRIG_MAX).all() {
         return y;
     }
@@ -258,19 +237,19 @@ fn trig(x: Lanes, f: impl Fn(f64) -> f64, exact: impl Fn(f64) -> f64) -> Lanes {
 /// sin of every lane.
 #[inline(always)]
 pub fn sin(x: Lanes) -> Lanes {
-    trig(x, sin1, f64::sin)
+    trig(x, sin_reduced(clipped(x)), f64::sin)
 }
 
 /// cos of every lane.
 #[inline(always)]
 pub fn cos(x: Lanes) -> Lanes {
-    trig(x, cos1, f64::cos)
+    trig(x, cos_reduced(clipped(x)), f64::cos)
 }
 
 /// tan of every lane.
 #[inline(always)]
 pub fn tan(x: Lanes) -> Lanes {
-    trig(x, tan1, f64::tan)
+    trig(x, tan_reduced(clipped(x)), f64::tan)
 }
 
 /// ln 2 in two parts, the first exact in a product with an exponent (Cephes).
@@ -288,24 +267,18 @@ const EXP_Q: [f64; 4] = [
     2.00000000000000000009E0,
 ];
 
-/// e^x (Cephes exp): x = n ln 2 + r, |r| <= ln2/2, e^r = 1 + 2 r P(r^2)/(Q(r^2) - r P(r^2)), times 2^n in two
-/// exact steps so that the subnormal results round once.
-#[inline(always)]
-fn exp1(x: f64) -> f64 {
-    let xc = x.clamp(-746.0, 710.0);
-    let (n, ni) = round_int(xc * LOG2_E);
-    let r = (xc - n * LN2_HI) - n * LN2_LO;
-    let rr = r * r;
-    let px = r * poly(rr, &EXP_P);
-    let e = 1.0 + 2.0 * (px / (poly(rr, &EXP_Q) - px));
-    let n1 = ni >> 1;
-    e * pow2(n1) * pow2(ni.wrapping_sub(n1))
-}
-
-/// e^x of every lane.
+/// e^x of every lane (Cephes exp): x = n ln 2 + r, |r| <= ln2/2, e^r = 1 + 2 r P(r^2)/(Q(r^2) - r P(r^2)), times
+/// 2^n rounded once, so that the subnormal results round once.
 #[inline(always)]
 pub fn exp(x: Lanes) -> Lanes {
-    x.map(exp1)
+    let xc = x.clamp(-746.0, 710.0);
+    let (n, _) = round_int(xc * LOG2_E);
+    let r = n.mul_add(-LN2_HI, xc);
+    let r = n.mul_add(-LN2_LO, r);
+    let rr = r * r;
+    let px = r * poly(rr, &EXP_P);
+    let e = (px / (poly(rr, &EXP_Q) - px)).mul_add(2.0, 1.0);
+    e.scale(n)
 }
 
 /// sqrt(1/2).
@@ -321,7 +294,9 @@ const LN_P: [f64; 6] = [
     1.79368678507819816313E1,
     7.70838733755885391666E0,
 ];
-const LN_Q: [f64; 5] = [
+/// Cephes' LN_Q after its leading coefficient 1.
+const LN_Q: [f64; 6] = [
+    1.0,
     1.12873587189167450590E1,
     4.52279145837532221105E1,
     8.29875266912776603211E1,
@@ -329,39 +304,22 @@ const LN_Q: [f64; 5] = [
     2.31251620126765340583E1,
 ];
 
-/// ln x (Cephes log): x = 2^e (1 + f) with sqrt(1/2) <= 1 + f < sqrt 2, ln x = f - f^2/2 + f^3 P(f)/Q(f) + e ln 2.
-#[inline(always)]
-fn ln1(x: f64) -> f64 {
-    let subnormal = x < f64::MIN_POSITIVE;
-    let xs = if subnormal {
-        x * 18014398509481984.0
-    } else {
-        x
-    }; // 2^54
-    let bits = xs.to_bits();
-    let exponent = ((bits >> 52) & 0x7ff) as i64 - 1022 - if subnormal { 54 } else { 0 };
-    let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3fe0_0000_0000_0000); // [0.5, 1)
-    let low = m < SQRTH;
-    let e = (exponent - i64::from(low)) as f64;
-    let f = if low { m + m - 1.0 } else { m - 1.0 };
-    let z = f * f;
-    let y = f * (z * poly(f, &LN_P) / poly1(f, &LN_Q)) - e * LN_C2 - 0.5 * z;
-    let r = (f + y) + e * LN_C1;
-    if x > 0.0 && x < f64::INFINITY {
-        r
-    } else if x == 0.0 {
-        f64::NEG_INFINITY
-    } else if x == f64::INFINITY {
-        x
-    } else {
-        f64::NAN
-    }
-}
-
-/// ln of every lane.
+/// ln of every lane (Cephes log): x = 2^e (1 + f) with sqrt(1/2) <= 1 + f < sqrt 2,
+/// ln x = f - f^2/2 + f^3 P(f)/Q(f) + e ln 2.
 #[inline(always)]
 pub fn ln(x: Lanes) -> Lanes {
-    x.map(ln1)
+    let (m, exponent) = x.frexp();
+    let low = m.lt(SQRTH);
+    let e = low.select(exponent - 1.0, exponent);
+    let f = low.select(m + m - 1.0, m - 1.0);
+    let z = f * f;
+    let y = f.mul_add(z * poly(f, &LN_P) / poly(f, &LN_Q), e * -LN_C2);
+    let y = z.mul_add(-0.5, y);
+    let r = e.mul_add(LN_C1, f + y);
+    let special = x
+        .eq(0.0)
+        .select(f64::NEG_INFINITY, x.eq(f64::INFINITY).select(x, f64::NAN));
+    x.gt(0.0).and(x.lt(f64::INFINITY)).select(r, special)
 }
 
 /// Every lane to the power `y`, with the special cases of libm's pow: x^0 = 1 = 1^y, a negative x to an integer
@@ -375,11 +333,7 @@ pub fn pow(x: Lanes, y: f64) -> Lanes {
     let integer = y == y.trunc();
     let odd = integer && (y * 0.5) != (y * 0.5).trunc();
     let r = exp(y * ln(x.abs()));
-    let r = if odd {
-        x.zip(r, |v, r| if v.is_sign_negative() { -r } else { r })
-    } else {
-        r
-    };
+    let r = if odd { r.copysign(x) } else { r };
     let r = if integer {
         r
     } else {
@@ -412,7 +366,7 @@ fn cbrt1(x: f64) -> f64 {
         y -= (y * y * y - scaled) / (3.0 * y * y);
     }
     if a > 0.0 && a < f64::INFINITY {
-        with_sign(y * back, x)
+        (y * back).copysign(x)
     } else {
         x
     }

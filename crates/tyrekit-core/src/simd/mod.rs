@@ -7,12 +7,16 @@
 //! - [`portable`]: a `[f64; W]` per `Lanes`, each operation a short element loop that LLVM vectorises for the
 //!   features of the function it is inlined into (AVX2, or the baseline of any target).
 //!
-//! The two round every operation as f64 does (no fused multiply-add), and `math` is one source compiled over
-//! each, so that both give the same bits.
+//! The two fuse the multiply-adds written as `mul_add` (docs/simd.md#fma) and round every other operation as f64
+//! does, and `math` is one source compiled over each, so that both give the same bits.
 
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod avx512;
 pub mod portable;
+
+/// 1.5 * 2^52: (x + MAGIC) - MAGIC rounds x to the nearest integer (ties to even) for |x| < 2^51, and the low bits
+/// of x + MAGIC hold that integer.
+const MAGIC: f64 = 6755399441055744.0;
 
 /// Number of lanes: 8 f64, one AVX-512 register (two AVX2 registers).
 pub const W: usize = 8;

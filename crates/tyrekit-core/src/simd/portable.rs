@@ -1,7 +1,7 @@
-//! [`Lanes`] as an array of [`W`] f64 (docs/simd.md#design): every operation a short element loop marked
+//! [`Lanes`] as an array of [`W`] f64 (docs/simd.md#design): every operation written out lane by lane and marked
 //! `#[inline(always)]`, which LLVM turns into vector instructions for the features of the entry point it is
 //! inlined into (AVX2 on x86-64 without AVX-512, the baseline of any other target; docs/simd.md#dispatch). No
-//! operation rounds differently from its f64 counterpart.
+//! operation rounds differently from its f64 counterpart (`mul_add` is `f64::mul_add`).
 
 #[allow(
     clippy::duplicate_mod,
@@ -17,8 +17,51 @@ pub mod math;
 #[path = "tests.rs"]
 mod tests;
 
-use super::W;
+use super::{MAGIC, W};
 use std::ops::{Add, Div, Mul, Neg, Not, Sub};
+
+/// `[$e, ...]` with `$i` bound to each lane index in turn, written out: straight-line code that LLVM's SLP
+/// vectoriser turns into vector instructions, without the thousands of eight-step loops that loop passes would
+/// otherwise analyse one by one before unrolling them (docs/simd.md#design).
+macro_rules! lanes {
+    ($i:ident => $e:expr) => {
+        [
+            {
+                let $i = 0;
+                $e
+            },
+            {
+                let $i = 1;
+                $e
+            },
+            {
+                let $i = 2;
+                $e
+            },
+            {
+                let $i = 3;
+                $e
+            },
+            {
+                let $i = 4;
+                $e
+            },
+            {
+                let $i = 5;
+                $e
+            },
+            {
+                let $i = 6;
+                $e
+            },
+            {
+                let $i = 7;
+                $e
+            },
+        ]
+    };
+}
+const _: () = assert!(W == 8, "lanes! writes out eight lanes");
 
 /// [`W`] f64 values, one per operating point of a chunk.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -74,36 +117,69 @@ impl Lanes {
     /// `f` of every lane.
     #[inline(always)]
     pub fn map(self, f: impl Fn(f64) -> f64) -> Lanes {
-        let mut v = self.0;
-        for x in &mut v {
-            *x = f(*x);
-        }
-        Lanes(v)
+        Lanes(lanes!(i => f(self.0[i])))
     }
 
     /// `f` of every pair of lanes.
     #[inline(always)]
     pub fn zip(self, other: Lanes, f: impl Fn(f64, f64) -> f64) -> Lanes {
-        let mut v = self.0;
-        for (x, y) in v.iter_mut().zip(other.0) {
-            *x = f(*x, y);
-        }
-        Lanes(v)
+        Lanes(lanes!(i => f(self.0[i], other.0[i])))
     }
 
     /// The lane-wise truth of `f`.
     #[inline(always)]
     fn test(self, other: Lanes, f: impl Fn(f64, f64) -> bool) -> Mask {
-        let mut m = [false; W];
-        for ((b, x), y) in m.iter_mut().zip(self.0).zip(other.0) {
-            *b = f(x, y);
-        }
-        Mask(m)
+        Mask(lanes!(i => f(self.0[i], other.0[i])))
     }
 
     #[inline(always)]
     pub fn abs(self) -> Lanes {
         self.map(f64::abs)
+    }
+
+    /// Lane-wise `self * b + c` with one rounding, `f64::mul_add` (vector instructions where the entry point
+    /// has FMA, docs/simd.md#fma).
+    #[inline(always)]
+    pub fn mul_add(self, b: impl Into<Lanes>, c: impl Into<Lanes>) -> Lanes {
+        let (b, c) = (b.into().0, c.into().0);
+        Lanes(lanes!(i => self.0[i].mul_add(b[i], c[i])))
+    }
+
+    /// Lane-wise `f64::copysign`: the magnitude of `self` with the sign of `sign`.
+    #[inline(always)]
+    pub fn copysign(self, sign: Lanes) -> Lanes {
+        self.zip(sign, f64::copysign)
+    }
+
+    /// (m, e) with every positive finite lane = m 2^e, 1/2 <= m < 1, subnormal lanes too; unspecified (but
+    /// no panic) elsewhere.
+    #[inline(always)]
+    pub fn frexp(self) -> (Lanes, Lanes) {
+        let scaled = self.map(|x| if x < f64::MIN_POSITIVE { x * TWO_54 } else { x });
+        let m = scaled
+            .map(|x| f64::from_bits((x.to_bits() & 0x000f_ffff_ffff_ffff) | 0x3fe0_0000_0000_0000));
+        let e = scaled.zip(self, |x, v| {
+            let shift = if v < f64::MIN_POSITIVE { 54 } else { 0 };
+            (((x.to_bits() >> 52) & 0x7ff) as i64 - 1022 - shift) as f64
+        });
+        (m, e)
+    }
+
+    /// Lanes whose bit pattern has a bit of `bits` set.
+    #[inline(always)]
+    pub fn has_bits(self, bits: u64) -> Mask {
+        self.test(self, |x, _| x.to_bits() & bits != 0)
+    }
+
+    /// Lane-wise `self * 2^n` for integer lanes `n` with |n| <= 2044, rounded once: the product with
+    /// 2^floor(n/2), exact for the callers' `self` near 1, then with 2^(n - floor(n/2)), as `vscalefpd` does.
+    #[inline(always)]
+    pub fn scale(self, n: Lanes) -> Lanes {
+        self.zip(n, |x, n| {
+            let k = (n + MAGIC).to_bits() as i64 - MAGIC.to_bits() as i64;
+            let half = k >> 1;
+            x * pow2(half) * pow2(k - half)
+        })
     }
 
     #[inline(always)]
@@ -210,44 +286,30 @@ impl Mask {
     /// Lane-wise `a` where the mask holds, `b` elsewhere.
     #[inline(always)]
     pub fn select(self, a: impl Into<Lanes>, b: impl Into<Lanes>) -> Lanes {
-        let (a, b) = (a.into(), b.into());
-        let mut v = b.0;
-        for ((x, y), m) in v.iter_mut().zip(a.0).zip(self.0) {
-            if m {
-                *x = y;
-            }
-        }
-        Lanes(v)
+        let (a, b) = (a.into().0, b.into().0);
+        Lanes(lanes!(i => if self.0[i] { a[i] } else { b[i] }))
     }
 
     #[inline(always)]
     pub fn and(self, o: Mask) -> Mask {
-        let mut m = self.0;
-        for (x, y) in m.iter_mut().zip(o.0) {
-            *x &= y;
-        }
-        Mask(m)
+        Mask(lanes!(i => self.0[i] & o.0[i]))
     }
 
     #[inline(always)]
     pub fn or(self, o: Mask) -> Mask {
-        let mut m = self.0;
-        for (x, y) in m.iter_mut().zip(o.0) {
-            *x |= y;
-        }
-        Mask(m)
+        Mask(lanes!(i => self.0[i] | o.0[i]))
     }
 
     /// Whether the mask holds in any lane.
     #[inline(always)]
     pub fn any(self) -> bool {
-        self.0.iter().any(|&b| b)
+        self.0 != [false; W]
     }
 
     /// Whether the mask holds in every lane.
     #[inline(always)]
     pub fn all(self) -> bool {
-        self.0.iter().all(|&b| b)
+        self.0 == [true; W]
     }
 }
 
@@ -296,11 +358,7 @@ impl Not for Mask {
     type Output = Mask;
     #[inline(always)]
     fn not(self) -> Mask {
-        let mut m = self.0;
-        for x in &mut m {
-            *x = !*x;
-        }
-        Mask(m)
+        Mask(lanes!(i => !self.0[i]))
     }
 }
 
@@ -308,4 +366,13 @@ impl Not for Mask {
 #[cfg(test)]
 fn available() -> bool {
     true
+}
+
+/// 2^54, which scales a subnormal into the normal range.
+const TWO_54: f64 = 18014398509481984.0;
+
+/// 2^k for -1022 <= k <= 1023.
+#[inline(always)]
+fn pow2(k: i64) -> f64 {
+    f64::from_bits((k.wrapping_add(1023) as u64) << 52)
 }

@@ -18,11 +18,30 @@ use crate::simd::W;
 mod avx512;
 mod portable;
 
-/// Whether the kernel evaluates `m`'s options: everything but turn slip and the MF 6.2 and MF 5.2 forms
-/// (docs/simd.md#coverage).
+/// Whether the kernel evaluates `m` here: its options are covered (everything but turn slip and the MF 6.2 and
+/// MF 5.2 forms, docs/simd.md#coverage) and the CPU fuses multiply-adds in hardware (docs/simd.md#fma).
 pub(crate) fn covers(m: &Model) -> bool {
     let f = &m.forms;
-    !m.opts.turn_slip && !f.vertical_62 && !f.shift_52 && !f.mz_52 && !f.my_52 && !f.geometry_52
+    fma_in_hardware()
+        && !m.opts.turn_slip
+        && !f.vertical_62
+        && !f.shift_52
+        && !f.mz_52
+        && !f.my_52
+        && !f.geometry_52
+}
+
+/// Whether `f64::mul_add` is an instruction here rather than libm's exact software form (docs/simd.md#fma):
+/// detected on x86-64, part of the architecture on AArch64, the compile-time target features elsewhere.
+fn fma_in_hardware() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        cfg!(any(target_arch = "aarch64", target_feature = "fma"))
+    }
 }
 
 /// Evaluate points `start .. start + out.len()` of `inputs` into `out`, one row of every output per point;

@@ -166,7 +166,7 @@ fn kernel_matches_the_scalar_path_for_every_covered_option() {
     for (file, params) in files() {
         for opts in covered_options() {
             let model = Model::new(params.clone(), opts).expect("reference parameters are usable");
-            assert!(covers(&model), "{opts:?}");
+            assert!(covers(&model) || !super::fma_in_hardware(), "{opts:?}");
             for given_omega in [false, true] {
                 let c = points(&params, n, &mut rng);
                 let inputs = batch(&c, given_omega);
