@@ -26,11 +26,11 @@ use super::W;
 use std::arch::x86_64::{
     __m512d, __mmask8, _mm512_abs_pd, _mm512_add_pd, _mm512_and_pd, _mm512_andnot_pd,
     _mm512_castpd_si512, _mm512_cmp_pd_mask, _mm512_div_pd, _mm512_fmadd_pd, _mm512_getexp_pd,
-    _mm512_getmant_pd, _mm512_loadu_pd, _mm512_mask_blend_pd, _mm512_mask_loadu_pd,
-    _mm512_mask_storeu_pd, _mm512_max_pd, _mm512_min_pd, _mm512_mul_pd, _mm512_or_pd,
-    _mm512_scalef_pd, _mm512_set1_epi64, _mm512_set1_pd, _mm512_sqrt_pd, _mm512_storeu_pd,
-    _mm512_sub_pd, _mm512_test_epi64_mask, _mm512_xor_pd, _CMP_EQ_OQ, _CMP_GE_OQ, _CMP_GT_OQ,
-    _CMP_LE_OQ, _CMP_LT_OQ, _CMP_NEQ_UQ, _CMP_UNORD_Q, _MM_MANT_NORM_P5_1, _MM_MANT_SIGN_ZERO,
+    _mm512_getmant_pd, _mm512_loadu_pd, _mm512_mask_blend_pd, _mm512_mask_loadu_pd, _mm512_max_pd,
+    _mm512_min_pd, _mm512_mul_pd, _mm512_or_pd, _mm512_scalef_pd, _mm512_set1_epi64,
+    _mm512_set1_pd, _mm512_sqrt_pd, _mm512_sub_pd, _mm512_test_epi64_mask, _mm512_xor_pd,
+    _CMP_EQ_OQ, _CMP_GE_OQ, _CMP_GT_OQ, _CMP_LE_OQ, _CMP_LT_OQ, _CMP_NEQ_UQ, _CMP_UNORD_Q,
+    _MM_MANT_NORM_P5_1, _MM_MANT_SIGN_ZERO,
 };
 use std::ops::{Add, Div, Mul, Neg, Not, Sub};
 
@@ -43,7 +43,7 @@ pub fn available() -> bool {
 macro_rules! avx512 {
     ($e:expr) => {
         // SAFETY: the module is used only where the CPU has AVX-512F and AVX-512DQ (the module docs); the
-        // intrinsics' other requirements are met where they are called (in-bounds pointers in `load`, `store`).
+        // intrinsics' other requirements are met where they are called (in-bounds pointers in `load`).
         unsafe { $e }
     };
 }
@@ -102,18 +102,6 @@ impl Lanes {
                 lanes,
                 x.as_ptr()
             )))
-        }
-    }
-
-    /// The first `out.len()` lanes (at most [`W`]) into `out`.
-    #[inline(always)]
-    pub fn store(self, out: &mut [f64]) {
-        if out.len() >= W {
-            avx512!(_mm512_storeu_pd(out.as_mut_ptr(), self.0));
-        } else {
-            // The mask selects the first out.len() < 8 lanes: the store touches no memory beyond the slice.
-            let lanes = (1u8 << out.len()) - 1;
-            avx512!(_mm512_mask_storeu_pd(out.as_mut_ptr(), lanes, self.0));
         }
     }
 

@@ -107,13 +107,6 @@ impl Lanes {
         }
     }
 
-    /// The first `out.len()` lanes (at most [`W`]) into `out`.
-    #[inline(always)]
-    pub fn store(self, out: &mut [f64]) {
-        let n = out.len().min(W);
-        out[..n].copy_from_slice(&self.0[..n]);
-    }
-
     /// `f` of every lane.
     #[inline(always)]
     pub fn map(self, f: impl Fn(f64) -> f64) -> Lanes {

@@ -188,7 +188,7 @@ fn masks_select_lane_by_lane() {
 }
 
 #[test]
-fn loads_and_stores_take_only_the_slice() {
+fn loads_take_only_the_slice() {
     if !runs() {
         return;
     }
@@ -199,11 +199,6 @@ fn loads_and_stores_take_only_the_slice() {
     );
     let tail = Lanes::load(&x[8..], -1.0).to_array();
     assert_eq!(tail, [8.0, 9.0, 10.0, -1.0, -1.0, -1.0, -1.0, -1.0]);
-    let mut out = [0.5; 11];
-    Lanes::splat(2.0).store(&mut out[5..]);
-    assert_eq!(out, [0.5, 0.5, 0.5, 0.5, 0.5, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0]);
-    Lanes::splat(3.0).store(&mut out[..8]);
-    assert_eq!(out, [3.0, 3.0, 3.0, 3.0, 3.0, 3.0, 3.0, 3.0, 2.0, 2.0, 2.0]);
 }
 
 #[test]

@@ -42,7 +42,7 @@ pub(in crate::mf::lanes) fn chunks(job: &Job, mut store: impl Store) {
             valid = valid.and(w.is_finite());
         }
         if valid.all() {
-            store(from, &values(chunk(m, &x, need), Mask::splat(true)));
+            store(from, &values(chunk(m, &x, need), None));
         } else {
             // A point that is no operating point is all NaN (docs/model.md#evaluation-order); it is evaluated
             // at the nominal state instead, so that it changes nothing for the other lanes.
@@ -58,18 +58,22 @@ pub(in crate::mf::lanes) fn chunks(job: &Job, mut store: impl Store) {
                 p: at(x.p, p.NOMPRES),
                 omega: omega.map(|w| at(w, 0.0)),
             };
-            store(from, &values(chunk(m, &nominal, need), valid));
+            store(from, &values(chunk(m, &nominal, need), Some(valid)));
         }
     }
 }
 
-/// The values of `outputs` where `valid` holds, NaN elsewhere. Loops rather than `array::map`, which LLVM may
+/// The values of `outputs`, NaN where a `valid` mask does not hold. Loops rather than `array::map`, which LLVM may
 /// leave a call compiled without the entry point's features.
 #[inline(always)]
-fn values(outputs: OutputLanes<Lanes>, valid: Mask) -> [[f64; W]; N_OUTPUTS] {
+fn values(outputs: OutputLanes<Lanes>, valid: Option<Mask>) -> [[f64; W]; N_OUTPUTS] {
     let mut values = [[0.0; W]; N_OUTPUTS];
     for (value, output) in values.iter_mut().zip(outputs.to_array()) {
-        *value = valid.select(output, f64::NAN).to_array();
+        *value = match valid {
+            Some(valid) => valid.select(output, f64::NAN),
+            None => output,
+        }
+        .to_array();
     }
     values
 }
