@@ -115,6 +115,23 @@ def test_broadcast_equals_pointwise(mf61: tyrekit.Tyre) -> None:
         assert point.fy == grid.fy[i] and point.mz == grid.mz[i]
 
 
+@pytest.mark.parametrize("changes", [{}, {"turn_slip": True}])
+def test_constant_inputs_equal_the_same_values_spread_bit_for_bit(mf61: tyrekit.Tyre, changes: dict) -> None:
+    """A constant input is handed to the core as one value (docs/simd.md#constant-inputs), not copied to every
+    point: the answers are those of the copies, whatever the shapes."""
+    rng = np.random.default_rng(11)
+    fz = rng.uniform(1000.0, 8000.0, (3, 13))
+    alpha = rng.uniform(-0.3, 0.3, (1, 13))
+    constants = dict(kappa=np.float64(0.04), gamma=np.array([[0.02]]), vx=np.array([18.0]), p=210000)
+    spread = {name: np.full(fz.shape, float(np.asarray(value).item())) for name, value in constants.items()}
+    ours = mf61.steady_state(fz, alpha=alpha, **constants, **changes)
+    theirs = mf61.steady_state(fz, alpha=np.broadcast_to(alpha, fz.shape), **spread, **changes)
+    assert ours.shape == theirs.shape == (3, 13)
+    for name in tyrekit.OUTPUT_NAMES:
+        assert np.array_equal(getattr(ours, name), getattr(theirs, name), equal_nan=True), name
+    assert mf61.steady_state(np.zeros((0, 2)), vx=20.0).shape == (0, 2)
+
+
 def test_defaults_are_longvl_and_inflpres(mf61: tyrekit.Tyre) -> None:
     out = mf61.steady_state(5000.0, alpha=0.05)
     assert out.vx == mf61.params["LONGVL"]

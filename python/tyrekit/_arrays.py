@@ -31,13 +31,22 @@ def real_array(name: str, value: object) -> npt.NDArray[Any]:
     return array
 
 
-def flat(*values: npt.ArrayLike) -> Tuple[Tuple[int, ...], List[Array]]:
+def flat(*values: npt.ArrayLike, constants: bool = False) -> Tuple[Tuple[int, ...], List[Array]]:
     """The broadcast shape of ``values`` and each value as a contiguous 1-D float64 array of that many points.
 
+    With ``constants``, a value of one element stays an array of one element (for the compiled core, which takes
+    it as that value at every point, docs/simd.md#constant-inputs) instead of being copied to every point.
     ValueError if the values do not broadcast against each other.
     """
-    arrays = np.broadcast_arrays(*(np.asarray(v, dtype=np.float64) for v in values))
-    return arrays[0].shape, [np.ascontiguousarray(a.ravel(), dtype=np.float64) for a in arrays]
+    arrays = [np.asarray(v, dtype=np.float64) for v in values]
+    shape = np.broadcast_shapes(*(a.shape for a in arrays))
+    points = int(np.prod(shape))
+    return shape, [
+        a.reshape(1)
+        if constants and a.size == 1 and points > 0
+        else np.ascontiguousarray(np.broadcast_to(a, shape).ravel(), dtype=np.float64)
+        for a in arrays
+    ]
 
 
 def columns(table: Array, shape: Tuple[int, ...]) -> Tuple[Array, ...]:

@@ -292,7 +292,7 @@ class Tyre:
         vx = params["LONGVL"] if vx is None else vx
         p = params["INFLPRES"] if p is None else p
         given = (fz, kappa, alpha, gamma, phit, vx, p) + (() if omega is None else (omega,))
-        shape, columns = flat(*(real_array(name, value) for name, value in zip(INPUTS, given)))
+        shape, columns = flat(*(real_array(name, value) for name, value in zip(INPUTS, given)), constants=True)
         fz_, kappa_, alpha_, gamma_, phit_, vx_, p_, *omega_ = columns
         rows = self._core.evaluate(
             fz_, kappa_, alpha_, gamma_, phit_, vx_, p_, omega_[0] if omega_ else None, chosen, picked

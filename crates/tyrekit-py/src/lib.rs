@@ -469,7 +469,7 @@ impl PyTyre {
             omega,
         };
         let batch = arrays.batch()?;
-        let n = batch.fz.len();
+        let n = batch.points();
         let threads = threads_for(threads, n);
         // numpy's allocation: large arrays get huge pages (docs/simd.md#speed)
         let table = PyArray2::<f64>::zeros(py, [columns.len(), n], false);
@@ -628,7 +628,7 @@ impl PyTyre {
             omega,
         };
         let batch = arrays.batch()?;
-        let n = batch.fz.len();
+        let n = batch.points();
         let threads = threads_for(threads, n * models.len());
         let table = PyArray3::<f64>::zeros(py, [models.len(), columns.len(), n], false);
         let mut view = table.readwrite();

@@ -429,7 +429,8 @@ pub fn evaluate(params: &Params, opts: &Options, input: &Input) -> Result<Output
     Ok(Model::new(params.clone(), *opts)?.evaluate(input))
 }
 
-/// A batch of operating points as parallel slices of equal length (see [`Input`] for units).
+/// A batch of operating points as parallel slices of equal length (see [`Input`] for units); a slice of one value
+/// stands for that value at every point (a constant input, docs/simd.md#constant-inputs).
 #[derive(Debug, Clone, Copy)]
 pub struct BatchInput<'a> {
     pub fz: &'a [f64],
@@ -516,7 +517,7 @@ pub fn evaluate_variants(
     out: &mut [f64],
     threads: usize,
 ) -> Result<(), EvalError> {
-    let n = inputs.fz.len();
+    let n = inputs.points();
     inputs.check(n)?;
     if let Some(&index) = columns.iter().find(|&&c| c >= N_OUTPUTS) {
         return Err(EvalError::UnknownOutput { index });
@@ -618,9 +619,18 @@ where
 }
 
 impl BatchInput<'_> {
-    /// Every slice must have `n` points.
-    fn check(&self, n: usize) -> Result<(), EvalError> {
-        let slices = [
+    /// The number of points: the length of the longest slice (1 if every input is a constant).
+    pub fn points(&self) -> usize {
+        self.slices()
+            .iter()
+            .map(|(_, s)| s.len())
+            .max()
+            .unwrap_or(0)
+    }
+
+    /// The inputs by name, omega (when given) last.
+    fn slices(&self) -> [(&'static str, &[f64]); 8] {
+        [
             ("fz", self.fz),
             ("kappa", self.kappa),
             ("alpha", self.alpha),
@@ -629,8 +639,16 @@ impl BatchInput<'_> {
             ("vx", self.vx),
             ("p", self.p),
             ("omega", self.omega.unwrap_or(self.fz)),
-        ];
-        match slices.iter().find(|(_, s)| s.len() != n) {
+        ]
+    }
+
+    /// Every slice must have `n` points, or one value for all of them.
+    fn check(&self, n: usize) -> Result<(), EvalError> {
+        match self
+            .slices()
+            .iter()
+            .find(|(_, s)| s.len() != n && s.len() != 1)
+        {
             Some(&(name, s)) => Err(EvalError::LengthMismatch {
                 expected: n,
                 name,
@@ -643,14 +661,23 @@ impl BatchInput<'_> {
     /// Point `i`.
     fn point(&self, i: usize) -> Input {
         Input {
-            fz: self.fz[i],
-            kappa: self.kappa[i],
-            alpha: self.alpha[i],
-            gamma: self.gamma[i],
-            phit: self.phit[i],
-            vx: self.vx[i],
-            p: self.p[i],
-            omega: self.omega.map(|w| w[i]),
+            fz: at(self.fz, i),
+            kappa: at(self.kappa, i),
+            alpha: at(self.alpha, i),
+            gamma: at(self.gamma, i),
+            phit: at(self.phit, i),
+            vx: at(self.vx, i),
+            p: at(self.p, i),
+            omega: self.omega.map(|w| at(w, i)),
         }
+    }
+}
+
+/// Point `i` of an input: `x[i]`, or the one value of a constant input.
+fn at(x: &[f64], i: usize) -> f64 {
+    if x.len() == 1 {
+        x[0]
+    } else {
+        x[i]
     }
 }

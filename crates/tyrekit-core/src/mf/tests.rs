@@ -454,6 +454,82 @@ fn batch_gives_the_single_point_answers_and_checks_lengths() {
     ));
 }
 
+#[test]
+fn a_constant_input_is_its_value_at_every_point() {
+    let n = 37; // not a multiple of the lanes: the last chunk is padded
+    let fz: Vec<f64> = (0..n).map(|i| 1000.0 + 150.0 * i as f64).collect();
+    let kappa: Vec<f64> = (0..n).map(|i| -0.2 + 0.011 * i as f64).collect();
+    let alpha: Vec<f64> = (0..n).map(|i| 0.15 - 0.008 * i as f64).collect();
+    let (gamma, phit, vx, p, omega) = ([0.03], [0.0], [16.0], [210000.0], [55.0]);
+    let spread = |x: &[f64]| vec![x[0]; n];
+    let (gammas, phits, vxs, ps, omegas) = (
+        spread(&gamma),
+        spread(&phit),
+        spread(&vx),
+        spread(&p),
+        spread(&omega),
+    );
+    for opts in [
+        Options::default(),
+        Options {
+            turn_slip: true,
+            ..Options::default()
+        },
+    ] {
+        let m = Model::new(reference_like(), opts).unwrap();
+        for given_omega in [false, true] {
+            let constants = BatchInput {
+                fz: &fz,
+                kappa: &kappa,
+                alpha: &alpha,
+                gamma: &gamma,
+                phit: &phit,
+                vx: &vx,
+                p: &p,
+                omega: given_omega.then_some(&omega[..]),
+            };
+            let full = BatchInput {
+                gamma: &gammas,
+                phit: &phits,
+                vx: &vxs,
+                p: &ps,
+                omega: given_omega.then_some(&omegas[..]),
+                ..constants
+            };
+            assert_eq!(constants.points(), n);
+            let mut ours = vec![[0.0; N_OUTPUTS]; n];
+            let mut theirs = vec![[0.0; N_OUTPUTS]; n];
+            evaluate_batch(&m, &constants, &mut ours).unwrap();
+            evaluate_batch(&m, &full, &mut theirs).unwrap();
+            let bits = |rows: &[[f64; N_OUTPUTS]]| -> Vec<u64> {
+                rows.iter().flatten().map(|v| v.to_bits()).collect()
+            };
+            assert_eq!(
+                bits(&ours),
+                bits(&theirs),
+                "{opts:?}, omega given: {given_omega}"
+            );
+            let mut columns = vec![0.0; 2 * n];
+            evaluate_columns(&m, &constants, &[0, 1], &mut columns, 2).unwrap();
+            for (i, row) in theirs.iter().enumerate() {
+                assert_eq!(columns[i].to_bits(), row[0].to_bits());
+                assert_eq!(columns[n + i].to_bits(), row[1].to_bits());
+            }
+        }
+    }
+    let one_fz = BatchInput {
+        fz: &fz[..1],
+        kappa: &kappa[..1],
+        alpha: &alpha[..1],
+        gamma: &gamma,
+        phit: &phit,
+        vx: &vx,
+        p: &p,
+        omega: None,
+    };
+    assert_eq!(one_fz.points(), 1);
+}
+
 /// The keys named by a [`Model::new`] error, each problem's keys joined by '/'.
 fn refused(p: &Params, opts: Options) -> Vec<String> {
     match Model::new(p.clone(), opts) {

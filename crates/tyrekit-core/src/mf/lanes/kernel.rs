@@ -22,7 +22,11 @@ pub(in crate::mf::lanes) fn chunks(job: &Job, mut store: impl Store) {
     for from in (0..n).step_by(W) {
         let at = start + from;
         let to = start + n.min(from + W);
-        let column = |x: &[f64]| Lanes::load(&x[at..to], x[at]);
+        // A constant input is one value for every point (docs/simd.md#constant-inputs).
+        let column = |x: &[f64]| match x {
+            [constant] => Lanes::splat(*constant),
+            _ => Lanes::load(&x[at..to], x[at]),
+        };
         let omega = inputs.omega.map(column);
         let x = Inputs {
             fz: column(inputs.fz),
