@@ -433,10 +433,10 @@ impl PyTyre {
         std::fs::write(&path, text).map_err(|e| io_error(&path, &e))
     }
 
-    /// Evaluate the steady-state model at N points given as contiguous float64 1-D arrays of equal length
-    /// (SI units, ISO-W axes) with `options` (a `tyrekit.Options`): the outputs named in `outputs` (default all,
-    /// in OUTPUT_NAMES order), each worked out with only what it needs, as a (k, N) C-contiguous float64 array
-    /// whose row j is output `outputs[j]`.
+    /// Evaluate the steady-state model at N points given as contiguous float64 1-D arrays of equal length, or of
+    /// one value for every point (SI units, ISO-W axes), with `options` (a `tyrekit.Options`): the outputs named
+    /// in `outputs` (default all, in OUTPUT_NAMES order), each worked out with only what it needs, as a (k, N)
+    /// C-contiguous float64 array whose row j is output `outputs[j]`.
     #[pyo3(signature = (fz, kappa, alpha, gamma, phit, vx, p, omega, options, outputs = None))]
     #[allow(
         clippy::too_many_arguments,
