@@ -25,12 +25,14 @@ def main() -> None:
     out = output_dir()
     x = Similarity.exercise_4_1()
     s = x.model
-    (b_x0, b_y0, _), (_, d_y0, _) = s.stiffness_factors, s.peak_factors
+    (_, b_y0, _), (_, d_y0, _) = s.stiffness_factors, s.peak_factors
     print("NOTE: " + EXERCISE_4_1_STAND_INS + ".")
     print(f"reference F_yo (4.6)-(4.8): B_yo = {b_y0:.4f} 1/rad, C_y = 1.3, D_yo = mu_o F_zo = {d_y0:.1f} N, E_y = -1")
-    print(f"C_F_alpha_o = {float(s.c_f_alpha(s.fz0)) * DEG:.2f} N/deg, C_F_alpha(4000 N) = "
-          f"{float(s.c_f_alpha(4000.0)) * DEG:.2f} N/deg (4.9); C_F_gamma(4000 N) = "
-          f"{float(s.c_f_gamma(4000.0)) * DEG:.2f} N/deg")
+    print(
+        f"C_F_alpha_o = {float(s.c_f_alpha(s.fz0)) * DEG:.2f} N/deg, C_F_alpha(4000 N) = "
+        f"{float(s.c_f_alpha(4000.0)) * DEG:.2f} N/deg (4.9); C_F_gamma(4000 N) = "
+        f"{float(s.c_f_gamma(4000.0)) * DEG:.2f} N/deg"
+    )
 
     alpha_deg = np.linspace(-15.0, 15.0, 601)
     alpha = alpha_deg * DEG
@@ -40,11 +42,15 @@ def main() -> None:
     phi_x = np.sqrt((x.part1_mu * x.part1_fz) ** 2 - x.part1_fx**2) / (x.part1_mu * x.part1_fz)  # (4.41)
     cfa = float(s.fx_input_cornering_stiffness(x.part1_fx, fz=x.part1_fz, mu=x.part1_mu))
     i0 = int(np.argmin(np.abs(alpha_deg)))
-    print(f"part 1 (F_z = 4000 N, mu = 0.9, gamma = 4 deg, F_x = 2000 N): phi_x = {phi_x:.4f} (4.41), "
-          f"C_F_alpha(mu, F_z, F_x) = {cfa * DEG:.2f} N/deg (4.42)")
+    print(
+        f"part 1 (F_z = 4000 N, mu = 0.9, gamma = 4 deg, F_x = 2000 N): phi_x = {phi_x:.4f} (4.41), "
+        f"C_F_alpha(mu, F_z, F_x) = {cfa * DEG:.2f} N/deg (4.42)"
+    )
     i4 = int(np.argmin(np.abs(alpha_deg - 4.0)))
-    print(f"  F_y(0) = {part1[i0]:.1f} N, F_y(4 deg) = {part1[i4]:.1f} N, max F_y = {part1.max():.1f} N "
-          f"(phi_x mu F_z = {phi_x * x.part1_mu * x.part1_fz:.1f} N)")
+    print(
+        f"  F_y(0) = {part1[i0]:.1f} N, F_y(4 deg) = {part1[i4]:.1f} N, max F_y = {part1.max():.1f} N "
+        f"(phi_x mu F_z = {phi_x * x.part1_mu * x.part1_fz:.1f} N)"
+    )
 
     fig, (ax1, ax2) = figure(1, 2, (12, 5))
     ax1.plot(alpha_deg, nominal, label="nominal: F_zo = 3000 N, mu_o = 0.8")
@@ -57,9 +63,11 @@ def main() -> None:
     for a in x.part2_alphas:
         fy = s.fx_input(fx, a, fz=x.part2_fz, mu=x.part2_mu, gamma=x.part2_gamma).fy
         ax2.plot(fx, fy, label=f"alpha = {a / DEG:g} deg")
-        print(f"part 2 alpha = {a / DEG:g} deg: F_y(F_x = 0) = {fy[400]:.1f} N, F_y(F_x = -1200 N) = "
-              f"{float(np.interp(-1200.0, fx, fy)):.1f} N, F_y(F_x = +1200 N) = "
-              f"{float(np.interp(1200.0, fx, fy)):.1f} N, F_y(|F_x| = mu F_z) = {fy[0]:.1f} N")
+        print(
+            f"part 2 alpha = {a / DEG:g} deg: F_y(F_x = 0) = {fy[400]:.1f} N, F_y(F_x = -1200 N) = "
+            f"{float(np.interp(-1200.0, fx, fy)):.1f} N, F_y(F_x = +1200 N) = "
+            f"{float(np.interp(1200.0, fx, fy)):.1f} N, F_y(|F_x| = mu F_z) = {fy[0]:.1f} N"
+        )
     ax2.set_xlabel("F_x [N]")
     ax2.set_ylabel("F_y [N]")
     for ax in (ax1, ax2):

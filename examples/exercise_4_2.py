@@ -27,12 +27,17 @@ def main() -> None:
     out = output_dir()
     x = Similarity.exercise_4_2()
     s = x.model
-    for name, k, slip in (("F_xo(kappa)", x.fx, "kappa"), ("F_yo(tan alpha)", x.fy, "tan alpha"),
-                          ("M_zo(tan alpha)", x.mz, "tan alpha")):
+    for name, k, slip in (
+        ("F_xo(kappa)", x.fx, "kappa"),
+        ("F_yo(tan alpha)", x.fy, "tan alpha"),
+        ("M_zo(tan alpha)", x.mz, "tan alpha"),
+    ):
         f = curve.sine_features(abs(k.b), k.c, k.d, k.e)
-        print(f"part 1 {name:16s}: B = {k.b:9.4f}, C = {k.c:.4f}, D = {k.d:7.1f}, E = {k.e:8.4f}  "
-              f"(peak {f.peak:g} at {slip} = {f.peak_position:.4f}, asymptote {f.asymptote:.1f}, "
-              f"|BCD| = {f.slope:.0f})")
+        print(
+            f"part 1 {name:16s}: B = {k.b:9.4f}, C = {k.c:.4f}, D = {k.d:7.1f}, E = {k.e:8.4f}  "
+            f"(peak {f.peak:g} at {slip} = {f.peak_position:.4f}, asymptote {f.asymptote:.1f}, "
+            f"|BCD| = {f.slope:.0f})"
+        )
 
     kappa = np.linspace(-1.0, 1.0, 801)
     tan_a = np.linspace(-1.0, 1.0, 801)
@@ -59,9 +64,11 @@ def main() -> None:
         ax[0].plot(kappa, fx, label=f"F_z = {fz:g} N")
         ax[1].plot(alpha_deg, fy, label=f"F_z = {fz:g} N")
         ax[2].plot(alpha_deg, mz, label=f"F_z = {fz:g} N")
-        print(f"part 2 F_z = {fz:g} N: max F_x = {fx.max():.0f} N, max F_y = {fy.max():.0f} N, "
-              f"min M_z = {mz.min():.1f} N m; C_F_kappa = {float(s.c_f_kappa(fz)):.0f} N, "
-              f"C_F_alpha = {float(s.c_f_alpha(fz)):.0f} N/rad, t = {float(s.trail(fz)):.4f} m")
+        print(
+            f"part 2 F_z = {fz:g} N: max F_x = {fx.max():.0f} N, max F_y = {fy.max():.0f} N, "
+            f"min M_z = {mz.min():.1f} N m; C_F_kappa = {float(s.c_f_kappa(fz)):.0f} N, "
+            f"C_F_alpha = {float(s.c_f_alpha(fz)):.0f} N/rad, t = {float(s.trail(fz)):.4f} m"
+        )
     for axis, xl, yl in zip(ax, ("kappa [-]", "alpha [deg]", "alpha [deg]"), ("F_x [N]", "F_y [N]", "M_z [N m]")):
         axis.set_xlabel(xl)
         axis.set_ylabel(yl)
@@ -77,9 +84,11 @@ def main() -> None:
         ax_f.plot(f.fx, f.fy, label=f"alpha = {a / DEG:g} deg")
         ax_m.plot(f.fx, f.mz, label=f"alpha = {a / DEG:g} deg")
         i0 = int(np.argmin(np.abs(kappa)))
-        print(f"part 3 F_z = 6000 N, alpha = {a / DEG:g} deg: at kappa = 0 F_y = {f.fy[i0]:.0f} N, M_z = "
-              f"{f.mz[i0]:.1f} N m; at kappa = -1 F_x = {f.fx[0]:.0f} N, F_y = {f.fy[0]:.0f} N; at kappa = 1 "
-              f"F_x = {f.fx[-1]:.0f} N, F_y = {f.fy[-1]:.0f} N")
+        print(
+            f"part 3 F_z = 6000 N, alpha = {a / DEG:g} deg: at kappa = 0 F_y = {f.fy[i0]:.0f} N, M_z = "
+            f"{f.mz[i0]:.1f} N m; at kappa = -1 F_x = {f.fx[0]:.0f} N, F_y = {f.fy[0]:.0f} N; at kappa = 1 "
+            f"F_x = {f.fx[-1]:.0f} N, F_y = {f.fy[-1]:.0f} N"
+        )
     for axis, yl in ((ax_f, "F_y [N]"), (ax_m, "M_z [N m]")):
         axis.set_xlabel("F_x [N]")
         axis.set_ylabel(yl)

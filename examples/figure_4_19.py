@@ -36,6 +36,7 @@ R0 = 0.3
 A = 0.1
 """Half the contact length a of Table 4.2 [m]."""
 
+# fmt: off
 TABLE_4_2 = {
     "FNOMIN": FZ, "UNLOADED_RADIUS": R0,
     "PCX1": 1.65, "PDX1": 1.0, "PDX2": 0.0, "PEX1": -0.5, "PEX2": 0.0, "PEX3": 0.0, "PEX4": 0.0,
@@ -56,6 +57,7 @@ TABLE_4_2 = {
     "PDYP4": 0.0, "PHYP1": 1.0, "PHYP2": 0.15, "PHYP3": 0.0, "PHYP4": -4.0, "PECP1": 0.0, "PECP2": 0.0,
     "QDTP1": 10.0, "QCRP1": 0.2, "QCRP2": 0.1, "QBRP1": 0.1, "QDRP1": 1.0, "QDRP2": -1.5,
 }
+# fmt: on
 """Table 4.2 by .tir key, with the errata of docs/errata.md#table-4-2."""
 
 A_PHI = (0.0, 0.1, 0.2, 0.4, 1.0)
@@ -74,8 +76,17 @@ def evaluate(tyre: tyrekit.Tyre, variant: str, *, kappa=0.0, alpha=0.0, a_phi=0.
     """Steady state at F_z = 3000 N with turn slip phi_t = a_phi/a, R_e = R_o."""
     vx = tyre.params["LONGVL"]
     kappa, alpha, a_phi = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (kappa, alpha, a_phi)))
-    return tyre.steady_state(FZ, kappa=kappa, alpha=alpha, phit=a_phi / A, vx=vx, omega=vx * (1 + kappa) / R0,
-                             turn_slip=True, limits=False, variant=variant)
+    return tyre.steady_state(
+        FZ,
+        kappa=kappa,
+        alpha=alpha,
+        phit=a_phi / A,
+        vx=vx,
+        omega=vx * (1 + kappa) / R0,
+        turn_slip=True,
+        limits=False,
+        variant=variant,
+    )
 
 
 def draw(tyre: tyrekit.Tyre, variant: str, out, name: str) -> None:
@@ -95,8 +106,13 @@ def draw(tyre: tyrekit.Tyre, variant: str, out, name: str) -> None:
     ax[3].plot(a_phi_axis, ninety.fy, label="alpha = 90 deg")
     ax[4].plot(a_phi_axis, zero.mz, label="alpha = 0")
     ax[4].plot(a_phi_axis, ninety.mz, label="alpha = 90 deg")
-    titles = [("alpha [deg]", "F_y [N]"), ("alpha [deg]", "M_z [N m]"), ("kappa [-]", "F_x [N]"),
-              ("a phi_t [-]", "F_y [N]"), ("a phi_t [-]", "M_z [N m]")]
+    titles = [
+        ("alpha [deg]", "F_y [N]"),
+        ("alpha [deg]", "M_z [N m]"),
+        ("kappa [-]", "F_x [N]"),
+        ("a phi_t [-]", "F_y [N]"),
+        ("a phi_t [-]", "M_z [N m]"),
+    ]
     for axis, (xl, yl) in zip(ax, titles):
         axis.set_xlabel(xl)
         axis.set_ylabel(yl)
@@ -104,21 +120,32 @@ def draw(tyre: tyrekit.Tyre, variant: str, out, name: str) -> None:
         axis.axhline(0.0, color="k", lw=0.6)
         axis.legend(fontsize=8)
     ax[5].axis("off")
-    ax[5].text(0.0, 0.95, f"Figure 4.19, variant {variant!r}\nTable 4.2: F_z = F_zo = 3000 N, R_o = R_e = 0.3 m,\n"
-               "a = 0.1 m, p = NOMPRES, V_x = 16.7 m/s\nsigns of Table 4.2 (F_y > 0 for alpha > 0)",
-               va="top", fontsize=10)
+    ax[5].text(
+        0.0,
+        0.95,
+        f"Figure 4.19, variant {variant!r}\nTable 4.2: F_z = F_zo = 3000 N, R_o = R_e = 0.3 m,\n"
+        "a = 0.1 m, p = NOMPRES, V_x = 16.7 m/s\nsigns of Table 4.2 (F_y > 0 for alpha > 0)",
+        va="top",
+        fontsize=10,
+    )
     fig.suptitle(f"Magic Formula response to turn slip (Figure 4.19), variant {variant}")
     save(fig, out, name)
 
     i0 = int(np.argmin(np.abs(a_phi_axis)))
     i1 = int(np.argmin(np.abs(a_phi_axis - 1.0)))
     big = evaluate(tyre, variant, alpha=[0.0, np.pi / 2], a_phi=1e4)
-    print(f"[{variant}] alpha = 0: F_y = {zero.fy[i0]:.1f} N, M_z = {zero.mz[i0]:.2f} N m at a phi_t = 0; "
-          f"F_y = {zero.fy[i1]:.1f} N, M_z = {zero.mz[i1]:.2f} N m at a phi_t = 1")
-    print(f"[{variant}] alpha = 90 deg: F_y = {ninety.fy[i0]:.1f} N, M_z = {ninety.mz[i0]:.2f} N m at a phi_t = 0;"
-          f" F_y = {ninety.fy[i1]:.1f} N, M_z = {ninety.mz[i1]:.2f} N m at a phi_t = 1")
-    print(f"[{variant}] a phi_t = 1e4 (R -> 0): F_y = {big.fy[0]:.1f} N, M_z = {big.mz[0]:.2f} N m at alpha = 0;"
-          f" M_z = {big.mz[1]:.2f} N m at alpha = 90 deg")
+    print(
+        f"[{variant}] alpha = 0: F_y = {zero.fy[i0]:.1f} N, M_z = {zero.mz[i0]:.2f} N m at a phi_t = 0; "
+        f"F_y = {zero.fy[i1]:.1f} N, M_z = {zero.mz[i1]:.2f} N m at a phi_t = 1"
+    )
+    print(
+        f"[{variant}] alpha = 90 deg: F_y = {ninety.fy[i0]:.1f} N, M_z = {ninety.mz[i0]:.2f} N m at a phi_t = 0;"
+        f" F_y = {ninety.fy[i1]:.1f} N, M_z = {ninety.mz[i1]:.2f} N m at a phi_t = 1"
+    )
+    print(
+        f"[{variant}] a phi_t = 1e4 (R -> 0): F_y = {big.fy[0]:.1f} N, M_z = {big.mz[0]:.2f} N m at alpha = 0;"
+        f" M_z = {big.mz[1]:.2f} N m at alpha = 90 deg"
+    )
     peak_fx = [float(np.max(np.abs(evaluate(tyre, variant, kappa=kappa, a_phi=a).fx))) for a in A_PHI]
     print(f"[{variant}] peak |F_x| at a phi_t = {A_PHI}: " + ", ".join(f"{v:.0f}" for v in peak_fx) + " N")
 

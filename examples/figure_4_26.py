@@ -32,8 +32,10 @@ def main() -> None:
         pos = alpha_deg > 0
         change = alpha_deg[pos][1:][np.diff(np.sign(mx[pos])) != 0]
         where = f"sign change at alpha = {change[0]:.2f} deg" if change.size else "no sign change for alpha > 0"
-        print(f"F_z = {fz:6.0f} N: M_x max {mx[pos].max():7.2f} N m, min {mx[pos].min():7.2f} N m for "
-              f"0 < alpha <= 15 deg; {where}")
+        print(
+            f"F_z = {fz:6.0f} N: M_x max {mx[pos].max():7.2f} N m, min {mx[pos].min():7.2f} N m for "
+            f"0 < alpha <= 15 deg; {where}"
+        )
     for ax, yl in ((ax_f, "F_y [N]"), (ax_m, "M_x [N m]")):
         ax.set_xlabel("alpha [deg]")
         ax.set_ylabel(yl)

@@ -27,10 +27,10 @@ def main() -> None:
     alpha = np.radians(alpha_deg)
     ratio_f = float(s.c_f_alpha(FZ) / s.c_f_alpha(fz0))
     ratio_m = float(s.c_m_alpha(FZ) / s.c_m_alpha(fz0))
-    fy1 = FZ / fz0 * s.fy0(fz0 / FZ * alpha)                                  # (4.1), (4.2)
-    fy2 = s.fy_pure(alpha, fz=FZ)                                             # (4.1), (4.4)
-    mz2 = s.mz_pure(alpha, fz=FZ)                                             # (4.5)
-    mz1 = mz2 / ratio_m                                                       # (4.5) without its second factor
+    fy1 = FZ / fz0 * s.fy0(fz0 / FZ * alpha)  # (4.1), (4.2)
+    fy2 = s.fy_pure(alpha, fz=FZ)  # (4.1), (4.4)
+    mz2 = s.mz_pure(alpha, fz=FZ)  # (4.5)
+    mz1 = mz2 / ratio_m  # (4.5) without its second factor
     fig, (ax_f, ax_m) = figure(1, 2, (11, 4.5))
     ax_f.plot(alpha_deg, s.fy0(alpha), label="0: F_yo at F_zo = 3000 N")
     ax_f.plot(alpha_deg, fy1, "--", label="1: x F_z/F_zo both ways (4.1, 4.2)")
@@ -45,10 +45,14 @@ def main() -> None:
     fig.suptitle("Figure 4.3: similarity method, F_zo = 3000 N -> F_z = 1500 N (Table 4.1)")
     save(fig, out, "figure_4_3.png")
     i = int(np.argmax(fy2))
-    print(f"C_F_alpha(3000) = {float(s.c_f_alpha(fz0)):.1f} N/rad, C_F_alpha(1500) = {float(s.c_f_alpha(FZ)):.1f} "
-          f"N/rad (ratio {ratio_f:.4f})")
-    print(f"C_M_alpha(3000) = {float(s.c_m_alpha(fz0)):.2f} N m/rad, C_M_alpha(1500) = "
-          f"{float(s.c_m_alpha(FZ)):.2f} N m/rad")
+    print(
+        f"C_F_alpha(3000) = {float(s.c_f_alpha(fz0)):.1f} N/rad, C_F_alpha(1500) = {float(s.c_f_alpha(FZ)):.1f} "
+        f"N/rad (ratio {ratio_f:.4f})"
+    )
+    print(
+        f"C_M_alpha(3000) = {float(s.c_m_alpha(fz0)):.2f} N m/rad, C_M_alpha(1500) = "
+        f"{float(s.c_m_alpha(FZ)):.2f} N m/rad"
+    )
     print(f"peak F_y: {s.fy0(alpha).max():.1f} N at F_zo, {fy2[i]:.1f} N at 1500 N (alpha = {alpha_deg[i]:.2f} deg)")
     crossing = alpha_deg[1:][(mz2[:-1] < 0) & (mz2[1:] >= 0)]
     print(f"M_z at 1500 N: min {mz2.min():.2f} N m, back through zero at alpha = {crossing[0]:.2f} deg")

@@ -33,10 +33,14 @@ def main() -> None:
     fig.suptitle("Figure 4.4: cornering and aligning stiffness vs wheel load (Table 4.1, (4.9), (4.13), (4.14))")
     save(fig, out, "figure_4_4.png")
     i, j = int(np.argmax(cfa)), int(np.argmax(cma))
-    print(f"C_F_alpha(F_zo = 3000 N) = {float(s.c_f_alpha(t.fz0)):.1f} N/rad; maximum c_1 c_2 F_zo = "
-          f"{cfa[i]:.0f} N/rad at F_z = {fz[i]:.0f} N (c_2 F_zo = {t.c[1] * t.fz0:.0f} N)")
-    print(f"C_M_alpha(F_zo) = {float(s.c_m_alpha(t.fz0)):.1f} N m/rad (t = c_4 a_o = {float(s.trail(t.fz0)):.3f} m);"
-          f" maximum {cma[j]:.0f} N m/rad at F_z = {fz[j]:.0f} N")
+    print(
+        f"C_F_alpha(F_zo = 3000 N) = {float(s.c_f_alpha(t.fz0)):.1f} N/rad; maximum c_1 c_2 F_zo = "
+        f"{cfa[i]:.0f} N/rad at F_z = {fz[i]:.0f} N (c_2 F_zo = {t.c[1] * t.fz0:.0f} N)"
+    )
+    print(
+        f"C_M_alpha(F_zo) = {float(s.c_m_alpha(t.fz0)):.1f} N m/rad (t = c_4 a_o = {float(s.trail(t.fz0)):.3f} m);"
+        f" maximum {cma[j]:.0f} N m/rad at F_z = {fz[j]:.0f} N"
+    )
 
 
 if __name__ == "__main__":

@@ -25,7 +25,7 @@ def main() -> None:
     s = Similarity.table_4_1()
     gamma = np.radians(GAMMA_DEG)
     fz0 = s.fz0
-    shy = float(s.c_f_gamma(fz0) / s.c_f_alpha(fz0)) * gamma                  # (4.17)
+    shy = float(s.c_f_gamma(fz0) / s.c_f_alpha(fz0)) * gamma  # (4.17)
     alpha_deg = np.linspace(-15.0, 15.0, 601)
     alpha = np.radians(alpha_deg)
     kappa = np.linspace(-0.5, 0.5, 401)
@@ -36,20 +36,29 @@ def main() -> None:
     ax_m.plot(alpha_deg, s.mz_pure(alpha + shy), "--", label="1: shifted by S_Hy (4.17)")
     ax_m.plot(alpha_deg, s.mz_pure(alpha, gamma=gamma), label="2: + residual torque (4.26)")
     ax_x.plot(kappa, s.fx_pure(kappa), label="F_x (mu_xo = 1.26), any gamma")
-    for ax, xl, yl in ((ax_f, "alpha [deg]", "F_y [N]"), (ax_m, "alpha [deg]", "M_z [N m]"),
-                       (ax_x, "kappa [-]", "F_x [N]")):
+    for ax, xl, yl in (
+        (ax_f, "alpha [deg]", "F_y [N]"),
+        (ax_m, "alpha [deg]", "M_z [N m]"),
+        (ax_x, "kappa [-]", "F_x [N]"),
+    ):
         ax.set_xlabel(xl)
         ax.set_ylabel(yl)
         style(ax)
-    fig.suptitle(f"Figure 4.5: camber gamma = {GAMMA_DEG:g} deg by the similarity method "
-                 "(F_z = F_zo = 3000 N, mu_y = 1, mu_x = 1.26)")
+    fig.suptitle(
+        f"Figure 4.5: camber gamma = {GAMMA_DEG:g} deg by the similarity method "
+        "(F_z = F_zo = 3000 N, mu_y = 1, mu_x = 1.26)"
+    )
     save(fig, out, "figure_4_5.png")
     mz_at_0 = float(s.mz_pure(0.0, gamma=gamma))
-    print(f"gamma = {GAMMA_DEG:g} deg: S_Hy = {np.degrees(shy):.3f} deg; F_y(alpha = 0) = "
-          f"{float(s.fy_pure(0.0, gamma=gamma)):.1f} N (C_F_gamma gamma = {float(s.c_f_gamma(fz0)) * gamma:.1f} N)")
+    print(
+        f"gamma = {GAMMA_DEG:g} deg: S_Hy = {np.degrees(shy):.3f} deg; F_y(alpha = 0) = "
+        f"{float(s.fy_pure(0.0, gamma=gamma)):.1f} N (C_F_gamma gamma = {float(s.c_f_gamma(fz0)) * gamma:.1f} N)"
+    )
     print(f"M_z(alpha = 0) = {mz_at_0:.2f} N m (C_M_gamma gamma = {float(s.c_m_gamma(fz0)) * gamma:.2f} N m)")
-    print(f"peak F_y = {s.fy_pure(alpha, gamma=gamma).max():.1f} N (unchanged by the shift); "
-          f"peak F_x = {s.fx_pure(kappa).max():.1f} N = mu_xo F_zo")
+    print(
+        f"peak F_y = {s.fy_pure(alpha, gamma=gamma).max():.1f} N (unchanged by the shift); "
+        f"peak F_x = {s.fx_pure(kappa).max():.1f} N = mu_xo F_zo"
+    )
 
 
 if __name__ == "__main__":

@@ -35,14 +35,17 @@ def main() -> None:
         ax_m.plot(f.fx, f.mz, label=f"alpha = {a:g} deg")
         i0 = int(np.argmin(np.abs(kappa)))
         slope = (f.fy[i0 + 1] - f.fy[i0 - 1]) / (f.fx[i0 + 1] - f.fx[i0 - 1])
-        print(f"alpha = {a:4.1f} deg: F_y(kappa = 0) = {f.fy[i0]:7.1f} N, M_z = {f.mz[i0]:7.2f} N m, "
-              f"dF_y/dF_x at F_x = 0: {slope:+.4f}; at lock F_x = {f.fx[0]:.0f} N, F_y = {f.fy[0]:.0f} N")
+        print(
+            f"alpha = {a:4.1f} deg: F_y(kappa = 0) = {f.fy[i0]:7.1f} N, M_z = {f.mz[i0]:7.2f} N m, "
+            f"dF_y/dF_x at F_x = 0: {slope:+.4f}; at lock F_x = {f.fx[0]:.0f} N, F_y = {f.fy[0]:.0f} N"
+        )
     for ax, yl in ((ax_f, "F_y [N]"), (ax_m, "M_z [N m]")):
         ax.set_xlabel("F_x [N]")
         ax.set_ylabel(yl)
         style(ax)
-    fig.suptitle(f"Figure 4.7: similarity method at F_z = {FZ:g} N, gamma = {GAMMA_DEG:g} deg (Table 4.1, "
-                 "(4.27)-(4.40))")
+    fig.suptitle(
+        f"Figure 4.7: similarity method at F_z = {FZ:g} N, gamma = {GAMMA_DEG:g} deg (Table 4.1, (4.27)-(4.40))"
+    )
     save(fig, out, "figure_4_7.png")
 
 
