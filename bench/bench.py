@@ -145,7 +145,7 @@ def main() -> None:
 
     def batch(outputs: Optional[Sequence[str]], threads: int) -> float:
         run = lambda: tyre.steady_state(fz, kappa, alpha, gamma, outputs=outputs, threads=threads)  # noqa: E731
-        return best_seconds(run, args.repeat) * 1e9 / n
+        return float(best_seconds(run, args.repeat) * 1e9 / n)
 
     baseline = best_seconds(lambda: pure_slip_fx0_fy0(params, fz, kappa, alpha, gamma, pressure), args.repeat) * 1e9 / n
     full, forces = batch(None, 1), batch(tyrekit.FORCES, 1)
