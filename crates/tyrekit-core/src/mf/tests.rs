@@ -469,6 +469,16 @@ fn a_constant_input_is_its_value_at_every_point() {
         spread(&p),
         spread(&omega),
     );
+    let base = BatchInput {
+        fz: &fz,
+        kappa: &kappa,
+        alpha: &alpha,
+        gamma: &gamma,
+        phit: &phit,
+        vx: &vx,
+        p: &p,
+        omega: None,
+    };
     for opts in [
         Options::default(),
         Options {
@@ -479,14 +489,8 @@ fn a_constant_input_is_its_value_at_every_point() {
         let m = Model::new(reference_like(), opts).unwrap();
         for given_omega in [false, true] {
             let constants = BatchInput {
-                fz: &fz,
-                kappa: &kappa,
-                alpha: &alpha,
-                gamma: &gamma,
-                phit: &phit,
-                vx: &vx,
-                p: &p,
                 omega: given_omega.then_some(&omega[..]),
+                ..base
             };
             let full = BatchInput {
                 gamma: &gammas,
@@ -517,17 +521,13 @@ fn a_constant_input_is_its_value_at_every_point() {
             }
         }
     }
-    let one_fz = BatchInput {
+    let one_point = BatchInput {
         fz: &fz[..1],
         kappa: &kappa[..1],
         alpha: &alpha[..1],
-        gamma: &gamma,
-        phit: &phit,
-        vx: &vx,
-        p: &p,
-        omega: None,
+        ..base
     };
-    assert_eq!(one_fz.points(), 1);
+    assert_eq!(one_point.points(), 1);
 }
 
 /// The keys named by a [`Model::new`] error, each problem's keys joined by '/'.

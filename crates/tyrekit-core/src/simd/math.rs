@@ -324,7 +324,7 @@ pub fn ln(x: Lanes) -> Lanes {
 
 /// Every lane to the power `y`, with the special cases of libm's pow: x^0 = 1 = 1^y, a negative x to an integer
 /// power takes the sign of the power's parity, to any other power NaN; otherwise e^(y ln|x|). What depends on
-/// `y` alone is decided once, so that the lanes are three vectorised loops (ln, exp, the signs).
+/// `y` alone is decided once for all lanes, so that every lane takes the same lane operations.
 #[inline(always)]
 pub fn pow(x: Lanes, y: f64) -> Lanes {
     if y == 0.0 {
