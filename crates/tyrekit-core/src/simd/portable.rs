@@ -1,6 +1,6 @@
 //! [`Lanes`] as an array of [`W`] f64 (docs/simd.md#design): every operation written out lane by lane and marked
-//! `#[inline(always)]`, which LLVM turns into vector instructions for the features of the entry point it is
-//! inlined into (AVX2 on x86-64 without AVX-512, the baseline of any other target; docs/simd.md#dispatch). No
+//! `#[inline(always)]`, which LLVM turns into vector instructions for the target's baseline (the kernel's entry for
+//! CPUs without AVX2 or AVX-512, and for other architectures; docs/simd.md#dispatch). No
 //! operation rounds differently from its f64 counterpart (`mul_add` is `f64::mul_add`).
 
 #[allow(
@@ -355,7 +355,8 @@ impl Not for Mask {
     }
 }
 
-/// These lanes run on every CPU (the guard of the shared tests, `simd::avx512::available` for the other lanes).
+/// These lanes run on every CPU (the guard of the shared tests, `available` of `simd::avx512` and `simd::avx2` for
+/// the other lanes).
 #[cfg(test)]
 fn available() -> bool {
     true

@@ -153,7 +153,6 @@ pub(super) fn prepare(m: &Model, x: &Inputs) -> Point {
     let lmuv = if f.use_lmuv { p.LMUV } else { 0.0 }; // docs/mf-tyre-forms.md#lambda-muv
     let lmux_star = p.LMUX / (1.0 + lmuv * vs / p.LONGVL); // (4.E7)
     let lmuy_star = p.LMUY / (1.0 + lmuv * vs / p.LONGVL); // (4.E7)
-    let degressive = |l: Lanes| f.a_mu * l / (1.0 + (f.a_mu - 1.0) * l); // (4.E8)
     Point {
         fz_raw,
         fz,
@@ -175,9 +174,15 @@ pub(super) fn prepare(m: &Model, x: &Inputs) -> Point {
         cos_prime_alpha,
         lmux_star,
         lmuy_star,
-        lmux_prime: degressive(lmux_star),
-        lmuy_prime: degressive(lmuy_star),
+        lmux_prime: degressive(f.a_mu, lmux_star),
+        lmuy_prime: degressive(f.a_mu, lmuy_star),
     }
+}
+
+/// The degressive friction scaling lambda'_mu of lambda*_mu, (4.E8).
+#[inline(always)]
+fn degressive(a_mu: f64, l: Lanes) -> Lanes {
+    a_mu * l / (1.0 + (a_mu - 1.0) * l) // (4.E8)
 }
 
 /// The pressure-corrected vertical stiffness of `vertical::pressure_stiffness` [N/m].
@@ -206,9 +211,8 @@ pub(super) fn rolling_radius(
     let p = &m.p;
     let fz_n = pt.fz_raw / p.FNOMIN;
     let compression = (p.FNOMIN / cz) * (p.DREFF * atan(p.BREFF * fz_n) + p.FREFF * fz_n);
-    let re_of = |w: Lanes| free_radius(m, w) - compression;
     if let Some(w) = omega {
-        return (w, re_of(w));
+        return (w, free_radius(m, w) - compression);
     }
     let mut re = Lanes::splat(0.965 * p.UNLOADED_RADIUS);
     let mut re_prev = Lanes::splat(p.UNLOADED_RADIUS);
@@ -221,7 +225,7 @@ pub(super) fn rolling_radius(
         }
         re_prev = going.select(re, re_prev);
         w = going.select(rolling_speed / re, w);
-        re = going.select(re_of(w), re);
+        re = going.select(free_radius(m, w) - compression, re);
     }
     (w, re)
 }

@@ -9,7 +9,12 @@ use crate::mf::{OutputLanes, Outputs, N_OUTPUTS};
 use crate::simd::W;
 
 /// The job's points, [`W`] at a time (the last chunk padded), each chunk's outputs handed to `store`. Inlined
-/// into each entry point so that it is compiled for that entry's features.
+/// into each entry point so that it is compiled for that entry's features; no closure of lanes in it, for a closure
+/// is compiled without them (docs/simd.md#design).
+#[allow(
+    clippy::manual_map,
+    reason = "`Option::map` would take a closure of lanes, its intrinsics calls (docs/simd.md#design)"
+)]
 #[inline(always)]
 pub(in crate::mf::lanes) fn chunks(job: &Job, mut store: impl Store) {
     let &Job {
@@ -22,20 +27,18 @@ pub(in crate::mf::lanes) fn chunks(job: &Job, mut store: impl Store) {
     for from in (0..n).step_by(W) {
         let at = start + from;
         let to = start + n.min(from + W);
-        // A constant input is one value for every point (docs/simd.md#constant-inputs).
-        let column = |x: &[f64]| match x {
-            [constant] => Lanes::splat(*constant),
-            _ => Lanes::load(&x[at..to], x[at]),
+        let omega = match inputs.omega {
+            Some(w) => Some(column(w, at, to)),
+            None => None,
         };
-        let omega = inputs.omega.map(column);
         let x = Inputs {
-            fz: column(inputs.fz),
-            kappa: column(inputs.kappa),
-            alpha: column(inputs.alpha),
-            gamma: column(inputs.gamma),
-            phit: column(inputs.phit),
-            vx: column(inputs.vx),
-            p: column(inputs.p),
+            fz: column(inputs.fz, at, to),
+            kappa: column(inputs.kappa, at, to),
+            alpha: column(inputs.alpha, at, to),
+            gamma: column(inputs.gamma, at, to),
+            phit: column(inputs.phit, at, to),
+            vx: column(inputs.vx, at, to),
+            p: column(inputs.p, at, to),
             omega,
         };
         let mut valid = Mask::splat(true);
@@ -50,20 +53,32 @@ pub(in crate::mf::lanes) fn chunks(job: &Job, mut store: impl Store) {
         } else {
             // A point that is no operating point is all NaN (docs/model.md#evaluation-order); it is evaluated
             // at the nominal state instead, so that it changes nothing for the other lanes.
-            let at = |v: Lanes, nominal: f64| valid.select(v, nominal);
             let p = &m.p;
             let nominal = Inputs {
-                fz: at(x.fz, p.FNOMIN),
-                kappa: at(x.kappa, 0.0),
-                alpha: at(x.alpha, 0.0),
-                gamma: at(x.gamma, 0.0),
-                phit: at(x.phit, 0.0),
-                vx: at(x.vx, p.LONGVL),
-                p: at(x.p, p.NOMPRES),
-                omega: omega.map(|w| at(w, 0.0)),
+                fz: valid.select(x.fz, p.FNOMIN),
+                kappa: valid.select(x.kappa, 0.0),
+                alpha: valid.select(x.alpha, 0.0),
+                gamma: valid.select(x.gamma, 0.0),
+                phit: valid.select(x.phit, 0.0),
+                vx: valid.select(x.vx, p.LONGVL),
+                p: valid.select(x.p, p.NOMPRES),
+                omega: match omega {
+                    Some(w) => Some(valid.select(w, 0.0)),
+                    None => None,
+                },
             };
             store(from, &values(chunk(m, &nominal, need), Some(valid)));
         }
+    }
+}
+
+/// Points `at .. to` of an input column (`to - at` at most [`W`]), the last padded with the first; a constant
+/// input is one value for every point (docs/simd.md#constant-inputs).
+#[inline(always)]
+fn column(x: &[f64], at: usize, to: usize) -> Lanes {
+    match x {
+        [constant] => Lanes::splat(*constant),
+        _ => Lanes::load(&x[at..to], x[at]),
     }
 }
 

@@ -5,7 +5,7 @@
 //! for the others. The entries [`evaluate_rows`] (every output, a row per point) and [`evaluate_columns`] (the
 //! outputs asked for, a column each, working out only what they need) pick the widest vector extension of the
 //! CPU once per call (docs/simd.md#dispatch). The chunk loop (`kernel.rs`) and the equations (`equations.rs`)
-//! are one source compiled in two backend modules, one for each implementation of the lanes in `crate::simd`.
+//! are one source compiled in three backend modules, one for each implementation of the lanes in `crate::simd`.
 
 #[cfg(test)]
 mod tests;
@@ -14,6 +14,8 @@ use super::evaluate::{BatchInput, Model, Needs};
 use super::{Outputs, N_OUTPUTS};
 use crate::simd::W;
 
+#[cfg(target_arch = "x86_64")]
+mod avx2;
 #[cfg(target_arch = "x86_64")]
 mod avx512;
 mod portable;
@@ -127,7 +129,7 @@ fn run(job: &Job, store: impl Store) {
             // SAFETY: the CPU has AVX-512F and AVX-512DQ, the features `chunks_avx512` is compiled for.
             return unsafe { chunks_avx512(job, store) };
         }
-        if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
+        if crate::simd::avx2::available() {
             // SAFETY: the CPU has AVX2 and FMA, the features `chunks_avx2` is compiled for.
             return unsafe { chunks_avx2(job, store) };
         }
@@ -142,9 +144,9 @@ fn chunks_avx512(job: &Job, store: impl Store) {
     avx512::chunks(job, store);
 }
 
-/// The chunk loop over arrays, compiled for AVX2 (docs/simd.md#dispatch).
+/// The chunk loop over AVX2 registers, compiled for AVX2 and FMA (docs/simd.md#dispatch).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn chunks_avx2(job: &Job, store: impl Store) {
-    portable::chunks(job, store);
+    avx2::chunks(job, store);
 }

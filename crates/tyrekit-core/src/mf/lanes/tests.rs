@@ -277,7 +277,7 @@ fn every_dispatch_path_gives_the_same_bits() {
                 assert!(bits(&dispatched) == bits(&avx512), "{opts:?}: AVX-512 path");
             }
             #[cfg(target_arch = "x86_64")]
-            if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
+            if crate::simd::avx2::available() {
                 let avx2 = rows_through(
                     // SAFETY: the CPU has AVX2 and FMA, checked just above.
                     |job, store| unsafe { super::chunks_avx2(job, store) },
