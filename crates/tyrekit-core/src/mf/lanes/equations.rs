@@ -342,7 +342,8 @@ fn camber_stiffness(m: &Model, pt: &Point) -> Lanes {
     pt.fz * (p.PKY6 + p.PKY7 * pt.dfz) * (1.0 + p.PPY5 * pt.dpi) * p.LKYC // (4.E30)
 }
 
-/// `lateral::pure` without turn slip, (4.E19)-(4.E30), at the actual camber or with gamma* = 0 (`flat`).
+/// `lateral::pure` without turn slip, (4.E19)-(4.E30) (MF 5.2's S_Hy with `shift_52`), at the actual camber or
+/// with gamma* = 0 (`flat`).
 #[inline(always)]
 pub(super) fn lateral_pure(m: &Model, pt: &Point, flat: bool) -> PureLateral {
     let p = &m.p;
@@ -357,7 +358,11 @@ pub(super) fn lateral_pure(m: &Model, pt: &Point, flat: bool) -> PureLateral {
     let svyg = fz * (p.PVY3 + p.PVY4 * dfz) * gamma_shift * p.LKYC * pt.lmuy_prime; // (4.E28), (4.119)
     let kya_prime = kya + EPS * kya.sgn_plus(); // (4.E39)
     let zeta4 = 1.0 - 0.0 * svyg / kya_prime; // (4.84) with S_Hy_phi = 0, zeta_0 = 1
-    let camber_shift = (camber_stiffness(m, pt) * gamma_shift - svyg) / kya_prime; // (4.E27), docs/errata.md#eq-4e27
+    let camber_shift = if m.forms.shift_52 {
+        p.PHY3 * gamma_shift * p.LKYC // MF 5.2 (docs/outputs.md#mf52)
+    } else {
+        (camber_stiffness(m, pt) * gamma_shift - svyg) / kya_prime // (4.E27), docs/errata.md#eq-4e27
+    };
     let dsvy = match m.ply {
         Some(e) => fz * ((e.pvy1 + e.pvy2 * dfz) - (p.PVY3 + p.PVY4 * dfz) * e.eq.gamma_con),
         None => Lanes::splat(0.0),
@@ -587,12 +592,16 @@ pub(super) fn my(m: &Model, pt: &Point, fx: Lanes) -> Lanes {
     };
     let v2 = v * v;
     let speed_terms = p.QSY1 + p.QSY2 * fx / fz0 + p.QSY3 * v.abs() + p.QSY4 * (v2 * v2);
-    let mut my = -p.UNLOADED_RADIUS
-        * fz0
-        * p.LMY
-        * (speed_terms + (p.QSY5 + p.QSY6 * fz / fz0) * pt.gamma * pt.gamma)
-        * pow(fz / fz0, p.QSY7)
-        * pow(pt.p / p.NOMPRES, p.QSY8); // (4.E70)
+    let mut my = if m.forms.my_52 {
+        -p.UNLOADED_RADIUS * fz * p.LMY * speed_terms // MF 5.2 (docs/outputs.md#mf52)
+    } else {
+        -p.UNLOADED_RADIUS
+            * fz0
+            * p.LMY
+            * (speed_terms + (p.QSY5 + p.QSY6 * fz / fz0) * pt.gamma * pt.gamma)
+            * pow(fz / fz0, p.QSY7)
+            * pow(pt.p / p.NOMPRES, p.QSY8) // (4.E70)
+    };
     if book {
         return my;
     }

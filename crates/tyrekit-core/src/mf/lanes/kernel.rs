@@ -136,7 +136,10 @@ fn chunk(m: &Model, x: &Inputs, need: &Needs) -> OutputLanes<Lanes> {
         } else {
             equations::lateral_pure(m, &pt, true)
         };
-        let fy_prime = if m.forms.book_fy_prime {
+        let fy_prime = if m.forms.mz_52 {
+            // MF 5.2: F_y less its kappa-induced part, with mu_y at zero camber (docs/outputs.md#mf52)
+            fy - equations::s_vy_kappa(m, &pt, flat.muy)
+        } else if m.forms.book_fy_prime {
             equations::g_y_kappa(m, &pt, Lanes::splat(0.0)) * flat.fy0 // (4.E74)
         } else {
             gyk * flat.fy0 // docs/mf-tyre-forms.md#fy-prime

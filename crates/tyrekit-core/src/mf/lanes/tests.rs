@@ -5,7 +5,7 @@
 use super::super::evaluate::Needs;
 use super::super::variant::{CamberInput, Formulation, PlyConicity, SlipAngleInput, Variant};
 use super::super::{BatchInput, Input, Model, Options, Outputs, N_OUTPUTS, OUTPUT_NAMES};
-use super::{covers, evaluate_columns, evaluate_rows, Job};
+use super::{covered, evaluate_columns, evaluate_rows, Job};
 use crate::params::Params;
 use crate::simd::W;
 use crate::test_rng::Rng;
@@ -158,20 +158,105 @@ fn deviation(k: f64, s: f64, floor: f64) -> f64 {
     (k - s).abs() / (s.abs() + floor)
 }
 
+/// Outputs `asked` of points `0 .. n` of `inputs` through the kernel, a row per point (NaN for the others): the
+/// rows entry for all of them, the columns entry for a selection.
+fn kernel_rows(
+    model: &Model,
+    inputs: &BatchInput,
+    asked: Outputs,
+    n: usize,
+) -> Vec<[f64; N_OUTPUTS]> {
+    let need = Needs::of(model, asked);
+    assert!(covered(model).contains(asked) || !super::fma_in_hardware());
+    let mut rows = vec![[f64::NAN; N_OUTPUTS]; n];
+    if asked == Outputs::ALL {
+        evaluate_rows(model, inputs, &need, 0, &mut rows);
+        return rows;
+    }
+    let columns: Vec<usize> = (0..N_OUTPUTS)
+        .filter(|&j| asked.contains(Outputs::at(j)))
+        .collect();
+    let mut values = vec![0.0; columns.len() * n];
+    let mut parts: Vec<&mut [f64]> = values.chunks_mut(n).collect();
+    evaluate_columns(model, inputs, &need, &columns, 0, &mut parts);
+    for (part, &c) in values.chunks(n).zip(&columns) {
+        for (row, &v) in rows.iter_mut().zip(part) {
+            row[c] = v;
+        }
+    }
+    rows
+}
+
+/// Every output but `left`.
+fn all_but(left: Outputs) -> Outputs {
+    Outputs::from_indices(
+        &(0..N_OUTPUTS)
+            .filter(|&j| !left.contains(Outputs::at(j)))
+            .collect::<Vec<_>>(),
+    )
+}
+
+/// The parameter sets of the agreement test, each with its formulation and the outputs the kernel works out for it
+/// (docs/simd.md#coverage): the two reference files as MF 6.1 (every output) and as MF 6.2 (all but the vertical
+/// model's), and real MF 6.2, MF 5.2 and PAC2002 files (all but the vertical model's and, for MF 5.2, the contact
+/// patch and relaxation lengths).
+fn agreement_cases() -> Vec<(&'static str, Params, Formulation, Outputs)> {
+    let vertical = Outputs::RHO | Outputs::RL | Outputs::CZ;
+    let geometry_52 =
+        vertical | Outputs::TWO_A | Outputs::TWO_B | Outputs::SIGMAX | Outputs::SIGMAY;
+    let mut cases = Vec::new();
+    for (file, params) in files() {
+        cases.push((file, params.clone(), Formulation::Mf61, Outputs::ALL));
+        cases.push((file, params, Formulation::Mf62, all_but(vertical)));
+    }
+    let real = [
+        (
+            "MagicFormula62_Parameters.tir",
+            include_str!("../../../tests/data/tir/MagicFormula62_Parameters.tir"),
+        ),
+        (
+            "MagicFormula52_Parameters.tir",
+            include_str!("../../../tests/data/tir/MagicFormula52_Parameters.tir"),
+        ),
+        (
+            "chrono_HMMWV_pacejka.tir",
+            include_str!("../../../tests/data/tir/chrono_HMMWV_pacejka.tir"),
+        ),
+        (
+            "chrono_335_65R22_5_G275MSA_60psi.tir",
+            include_str!("../../../tests/data/tir/chrono_335_65R22_5_G275MSA_60psi.tir"),
+        ),
+    ];
+    for (file, text) in real {
+        let tyre = parse_tir(text, file).expect("test file parses");
+        let formulation = Formulation::of(tyre.format);
+        let asked = if formulation == Formulation::Mf52 {
+            all_but(geometry_52)
+        } else {
+            all_but(vertical)
+        };
+        cases.push((file, tyre.params, formulation, asked));
+    }
+    cases
+}
+
 #[test]
 fn kernel_matches_the_scalar_path_for_every_covered_option() {
     let mut rng = Rng(0x2545_f491_4f6c_dd1d);
     let n = 403; // not a multiple of the lane count: the last chunk is padded
     let mut worst = [(0.0f64, String::new()), (0.0f64, String::new())];
-    for (file, params) in files() {
+    for (file, params, formulation, asked) in agreement_cases() {
         for opts in covered_options() {
-            let model = Model::new(params.clone(), opts).expect("reference parameters are usable");
-            assert!(covers(&model) || !super::fma_in_hardware(), "{opts:?}");
+            let opts = Options {
+                formulation,
+                ..opts
+            };
+            let model = Model::new(params.clone(), opts)
+                .unwrap_or_else(|e| panic!("{file}, {opts:?}: {e}"));
             for given_omega in [false, true] {
                 let c = points(&params, n, &mut rng);
                 let inputs = batch(&c, given_omega);
-                let mut out = vec![[0.0; OUTPUT_NAMES.len()]; n];
-                evaluate_rows(&model, &inputs, 0, &mut out);
+                let out = kernel_rows(&model, &inputs, asked, n);
                 for (i, row) in out.iter().enumerate() {
                     let input = Input {
                         fz: c[0][i],
@@ -187,7 +272,20 @@ fn kernel_matches_the_scalar_path_for_every_covered_option() {
                     let pressures = 0.5 * params.NOMPRES..=2.0 * params.NOMPRES;
                     let far = !opts.limits
                         && (input.fz.abs() > 3.0 * params.FNOMIN || !pressures.contains(&input.p));
+                    // A slip angle next to pi/2 (ALPMAX = 1.5708 in some files) as a tangent input: the slip angle
+                    // taken is of order 1e5 and an argument of tan again (MF-Tyre's alpha_eq), ill-conditioned.
+                    let alpha = if opts.limits {
+                        input.alpha.clamp(params.ALPMIN, params.ALPMAX)
+                    } else {
+                        input.alpha
+                    };
+                    let steep =
+                        opts.slip_angle == SlipAngleInput::Tangent && alpha.tan().abs() > 1e3;
+                    let far = far || steep;
                     for (j, (&k, &s)) in row.iter().zip(&reference).enumerate() {
+                        if !asked.contains(Outputs::at(j)) {
+                            continue;
+                        }
                         let name = OUTPUT_NAMES[j];
                         let err = deviation(k, s, 1e-2 * scale(name, &params, input.fz));
                         let w = &mut worst[usize::from(far)];
@@ -254,7 +352,8 @@ fn every_dispatch_path_gives_the_same_bits() {
             let c = points(&params, n, &mut rng);
             let inputs = batch(&c, false);
             let mut dispatched = vec![[0.0; N_OUTPUTS]; n];
-            evaluate_rows(&model, &inputs, 0, &mut dispatched);
+            let need = Needs::of(&model, Outputs::ALL);
+            evaluate_rows(&model, &inputs, &need, 0, &mut dispatched);
             let portable = rows_through(
                 |job, store| super::portable::chunks(job, store),
                 &model,
@@ -308,7 +407,13 @@ fn a_selection_gives_the_bits_of_every_output() {
             let c = points(&params, n, &mut rng);
             let inputs = batch(&c, false);
             let mut every = vec![[0.0; N_OUTPUTS]; n];
-            evaluate_rows(&model, &inputs, 0, &mut every);
+            evaluate_rows(
+                &model,
+                &inputs,
+                &Needs::of(&model, Outputs::ALL),
+                0,
+                &mut every,
+            );
             for names in selections {
                 let columns: Vec<usize> = names
                     .iter()
