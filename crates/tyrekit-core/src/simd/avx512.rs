@@ -58,9 +58,10 @@ pub struct Mask(__mmask8);
 
 /// A lane-wise comparison of `$a` and `$b` by the predicate `$p`.
 macro_rules! compare {
-    ($p:ident, $a:expr, $b:expr) => {
-        Mask(avx512!(_mm512_cmp_pd_mask::<$p>($a, $b)))
-    };
+    ($p:ident, $a:expr, $b:expr) => {{
+        let (a, b): (Lanes, Lanes) = ($a, $b);
+        Mask(avx512!(_mm512_cmp_pd_mask::<$p>(a.0, b.0)))
+    }};
 }
 
 impl Lanes {
@@ -103,27 +104,6 @@ impl Lanes {
                 x.as_ptr()
             )))
         }
-    }
-
-    /// `f` of every lane. A loop rather than `array::map`, which LLVM may leave a call compiled without the
-    /// entry point's features.
-    #[inline(always)]
-    pub fn map(self, f: impl Fn(f64) -> f64) -> Lanes {
-        let mut v = self.to_array();
-        for x in &mut v {
-            *x = f(*x);
-        }
-        Lanes::from_array(v)
-    }
-
-    /// `f` of every pair of lanes.
-    #[inline(always)]
-    pub fn zip(self, other: Lanes, f: impl Fn(f64, f64) -> f64) -> Lanes {
-        let mut v = self.to_array();
-        for (x, y) in v.iter_mut().zip(other.to_array()) {
-            *x = f(*x, y);
-        }
-        Lanes::from_array(v)
     }
 
     #[inline(always)]
@@ -184,7 +164,7 @@ impl Lanes {
         let o = other.into();
         // vminpd gives its second operand where either is NaN: o, so where o is NaN take self.
         let m = Lanes(avx512!(_mm512_min_pd(self.0, o.0)));
-        compare!(_CMP_UNORD_Q, o.0, o.0).select(self, m)
+        compare!(_CMP_UNORD_Q, o, o).select(self, m)
     }
 
     /// Lane-wise `f64::max`.
@@ -192,7 +172,7 @@ impl Lanes {
     pub fn max(self, other: impl Into<Lanes>) -> Lanes {
         let o = other.into();
         let m = Lanes(avx512!(_mm512_max_pd(self.0, o.0)));
-        compare!(_CMP_UNORD_Q, o.0, o.0).select(self, m)
+        compare!(_CMP_UNORD_Q, o, o).select(self, m)
     }
 
     /// Lane-wise `f64::clamp` to `[lo, hi]`; the callers' bounds are ordered model constants
@@ -205,63 +185,9 @@ impl Lanes {
             _mm512_max_pd(_mm512_set1_pd(lo), self.0)
         )))
     }
-
-    #[inline(always)]
-    pub fn lt(self, o: impl Into<Lanes>) -> Mask {
-        compare!(_CMP_LT_OQ, self.0, o.into().0)
-    }
-
-    #[inline(always)]
-    pub fn le(self, o: impl Into<Lanes>) -> Mask {
-        compare!(_CMP_LE_OQ, self.0, o.into().0)
-    }
-
-    #[inline(always)]
-    pub fn gt(self, o: impl Into<Lanes>) -> Mask {
-        compare!(_CMP_GT_OQ, self.0, o.into().0)
-    }
-
-    #[inline(always)]
-    pub fn ge(self, o: impl Into<Lanes>) -> Mask {
-        compare!(_CMP_GE_OQ, self.0, o.into().0)
-    }
-
-    #[inline(always)]
-    pub fn eq(self, o: impl Into<Lanes>) -> Mask {
-        compare!(_CMP_EQ_OQ, self.0, o.into().0)
-    }
-
-    /// Lane-wise `!=`: true where either lane is NaN, as for f64.
-    #[inline(always)]
-    pub fn ne(self, o: impl Into<Lanes>) -> Mask {
-        compare!(_CMP_NEQ_UQ, self.0, o.into().0)
-    }
-
-    /// Lanes that are finite numbers: |x| < inf, false for NaN.
-    #[inline(always)]
-    pub fn is_finite(self) -> Mask {
-        self.abs().lt(f64::INFINITY)
-    }
-
-    /// sgn x in {-1, 0, +1} (docs/model.md#notation), as `mf::sgn`: 0 for NaN.
-    #[inline(always)]
-    pub fn sgn(self) -> Lanes {
-        self.gt(0.0).select(1.0, self.lt(0.0).select(-1.0, 0.0))
-    }
-
-    /// sgn+ x: +1 for x >= 0, else -1 (docs/model.md#notation), as `mf::sgn_plus`.
-    #[inline(always)]
-    pub fn sgn_plus(self) -> Lanes {
-        self.ge(0.0).select(1.0, -1.0)
-    }
 }
 
-impl From<f64> for Lanes {
-    #[inline(always)]
-    fn from(x: f64) -> Lanes {
-        Lanes::splat(x)
-    }
-}
+register_lanes_common!();
 
 impl Mask {
     /// The truth values as an array.
@@ -320,20 +246,6 @@ macro_rules! binary_ops {
             #[inline(always)]
             fn $method(self, o: Lanes) -> Lanes {
                 Lanes(avx512!($intrinsic(self.0, o.0)))
-            }
-        }
-        impl $trait<f64> for Lanes {
-            type Output = Lanes;
-            #[inline(always)]
-            fn $method(self, o: f64) -> Lanes {
-                self.$method(Lanes::splat(o))
-            }
-        }
-        impl $trait<Lanes> for f64 {
-            type Output = Lanes;
-            #[inline(always)]
-            fn $method(self, o: Lanes) -> Lanes {
-                Lanes::splat(self).$method(o)
             }
         }
     )*};

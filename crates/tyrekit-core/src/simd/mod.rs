@@ -12,6 +12,111 @@
 //! The three fuse the multiply-adds written as `mul_add` (docs/simd.md#fma) and round every other operation as
 //! f64 does, and `math` is one source compiled over each, so that all give the same bits.
 
+/// The operations that the two register implementations of the lanes (`avx512`, `avx2`) build alike from their
+/// primitives, written once: element maps, the comparisons (through the module's `compare!`), the signs, and the
+/// operators and conversion with an f64 (through `Lanes::splat` and the operators of two `Lanes`).
+#[cfg(target_arch = "x86_64")]
+macro_rules! register_lanes_common {
+    () => {
+        impl Lanes {
+            /// `f` of every lane. A loop rather than `array::map`, which LLVM may leave a call compiled without
+            /// the entry point's features.
+            #[inline(always)]
+            pub fn map(self, f: impl Fn(f64) -> f64) -> Lanes {
+                let mut v = self.to_array();
+                for x in &mut v {
+                    *x = f(*x);
+                }
+                Lanes::from_array(v)
+            }
+
+            /// `f` of every pair of lanes.
+            #[inline(always)]
+            pub fn zip(self, other: Lanes, f: impl Fn(f64, f64) -> f64) -> Lanes {
+                let mut v = self.to_array();
+                for (x, y) in v.iter_mut().zip(other.to_array()) {
+                    *x = f(*x, y);
+                }
+                Lanes::from_array(v)
+            }
+
+            #[inline(always)]
+            pub fn lt(self, o: impl Into<Lanes>) -> Mask {
+                compare!(_CMP_LT_OQ, self, o.into())
+            }
+
+            #[inline(always)]
+            pub fn le(self, o: impl Into<Lanes>) -> Mask {
+                compare!(_CMP_LE_OQ, self, o.into())
+            }
+
+            #[inline(always)]
+            pub fn gt(self, o: impl Into<Lanes>) -> Mask {
+                compare!(_CMP_GT_OQ, self, o.into())
+            }
+
+            #[inline(always)]
+            pub fn ge(self, o: impl Into<Lanes>) -> Mask {
+                compare!(_CMP_GE_OQ, self, o.into())
+            }
+
+            #[inline(always)]
+            pub fn eq(self, o: impl Into<Lanes>) -> Mask {
+                compare!(_CMP_EQ_OQ, self, o.into())
+            }
+
+            /// Lane-wise `!=`: true where either lane is NaN, as for f64.
+            #[inline(always)]
+            pub fn ne(self, o: impl Into<Lanes>) -> Mask {
+                compare!(_CMP_NEQ_UQ, self, o.into())
+            }
+
+            /// Lanes that are finite numbers: |x| < inf, false for NaN.
+            #[inline(always)]
+            pub fn is_finite(self) -> Mask {
+                self.abs().lt(f64::INFINITY)
+            }
+
+            /// sgn x in {-1, 0, +1} (docs/model.md#notation), as `mf::sgn`: 0 for NaN.
+            #[inline(always)]
+            pub fn sgn(self) -> Lanes {
+                self.gt(0.0).select(1.0, self.lt(0.0).select(-1.0, 0.0))
+            }
+
+            /// sgn+ x: +1 for x >= 0, else -1 (docs/model.md#notation), as `mf::sgn_plus`.
+            #[inline(always)]
+            pub fn sgn_plus(self) -> Lanes {
+                self.ge(0.0).select(1.0, -1.0)
+            }
+        }
+
+        impl From<f64> for Lanes {
+            #[inline(always)]
+            fn from(x: f64) -> Lanes {
+                Lanes::splat(x)
+            }
+        }
+
+        register_lanes_common!(@with_f64 Add add, Sub sub, Mul mul, Div div);
+    };
+    (@with_f64 $($trait:ident $method:ident),*) => {$(
+        impl std::ops::$trait<f64> for Lanes {
+            type Output = Lanes;
+            #[inline(always)]
+            fn $method(self, o: f64) -> Lanes {
+                self.$method(Lanes::splat(o))
+            }
+        }
+        impl std::ops::$trait<Lanes> for f64 {
+            type Output = Lanes;
+            #[inline(always)]
+            fn $method(self, o: Lanes) -> Lanes {
+                Lanes::splat(self).$method(o)
+            }
+        }
+    )*};
+}
+
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod avx2;
 #[cfg(target_arch = "x86_64")]
