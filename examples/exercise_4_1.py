@@ -25,7 +25,9 @@ def main() -> None:
     out = output_dir()
     x = Similarity.exercise_4_1()
     s = x.model
-    (_, b_y0, _), (_, d_y0, _) = s.stiffness_factors, s.peak_factors
+    stiffness, peak = s.stiffness_factors, s.peak_factors
+    assert stiffness is not None and peak is not None, "exercise 4.1 has a seed reference"
+    (_, b_y0, _), (_, d_y0, _) = stiffness, peak
     print("NOTE: " + EXERCISE_4_1_STAND_INS + ".")
     print(f"reference F_yo (4.6)-(4.8): B_yo = {b_y0:.4f} 1/rad, C_y = 1.3, D_yo = mu_o F_zo = {d_y0:.1f} N, E_y = -1")
     print(

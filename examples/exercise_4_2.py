@@ -32,11 +32,11 @@ def main() -> None:
         ("F_yo(tan alpha)", x.fy, "tan alpha"),
         ("M_zo(tan alpha)", x.mz, "tan alpha"),
     ):
-        f = curve.sine_features(abs(k.b), k.c, k.d, k.e)
+        features = curve.sine_features(abs(k.b), k.c, k.d, k.e)
         print(
             f"part 1 {name:16s}: B = {k.b:9.4f}, C = {k.c:.4f}, D = {k.d:7.1f}, E = {k.e:8.4f}  "
-            f"(peak {f.peak:g} at {slip} = {f.peak_position:.4f}, asymptote {f.asymptote:.1f}, "
-            f"|BCD| = {f.slope:.0f})"
+            f"(peak {features.peak:g} at {slip} = {features.peak_position:.4f}, asymptote "
+            f"{features.asymptote:.1f}, |BCD| = {features.slope:.0f})"
         )
 
     kappa = np.linspace(-1.0, 1.0, 801)

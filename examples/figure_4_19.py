@@ -24,7 +24,10 @@ Usage: python examples/figure_4_19.py [outdir]
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
+import numpy.typing as npt
 
 import tyrekit
 from _common import figure, output_dir, save
@@ -72,7 +75,14 @@ def table_4_2_tyre() -> tyrekit.Tyre:
     return tyre
 
 
-def evaluate(tyre: tyrekit.Tyre, variant: str, *, kappa=0.0, alpha=0.0, a_phi=0.0) -> tyrekit.SteadyState:
+def evaluate(
+    tyre: tyrekit.Tyre,
+    variant: str,
+    *,
+    kappa: npt.ArrayLike = 0.0,
+    alpha: npt.ArrayLike = 0.0,
+    a_phi: npt.ArrayLike = 0.0,
+) -> tyrekit.SteadyState:
     """Steady state at F_z = 3000 N with turn slip phi_t = a_phi/a, R_e = R_o."""
     vx = tyre.params["LONGVL"]
     kappa, alpha, a_phi = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (kappa, alpha, a_phi)))
@@ -89,7 +99,7 @@ def evaluate(tyre: tyrekit.Tyre, variant: str, *, kappa=0.0, alpha=0.0, a_phi=0.
     )
 
 
-def draw(tyre: tyrekit.Tyre, variant: str, out, name: str) -> None:
+def draw(tyre: tyrekit.Tyre, variant: str, out: Path, name: str) -> None:
     """The five diagrams of Figure 4.19 for one variant, and their key numbers."""
     alpha_deg = np.linspace(-15.0, 15.0, 301)
     kappa = np.linspace(-0.5, 0.5, 401)
