@@ -1,5 +1,6 @@
 //! Cost per point of the batch entries from Rust, against the scalar path (`Model::evaluate`, one point at a
-//! time) in the same run: all outputs and the forces and moments alone, one thread and two.
+//! time) in the same run: all outputs and the forces and moments alone, one thread and two; and the forces and
+//! moments of the MF 6.2 and MF 5.2 example files, one thread.
 //!
 //! Run: `cargo run --release -p tyrekit-core --example kernel_bench [-- POINTS]` (default 10^6).
 
@@ -37,63 +38,86 @@ fn ns_per_point(n: usize, mut f: impl FnMut()) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// The model of property file `path` (relative to this crate) with the file's formulation and default options.
+fn model_of(path: &str) -> Result<Model, Box<dyn std::error::Error>> {
+    let tyre = read_tir(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path))?;
+    let opts = Options {
+        formulation: Formulation::of(tyre.format),
+        ..Options::default()
+    };
+    Ok(Model::new(tyre.params, opts)?)
+}
+
+/// `n` random combined-slip points for the tyre of `model`: (fz, kappa, alpha, gamma, phit, vx, p).
+fn points(model: &Model, n: usize) -> [Vec<f64>; 7] {
+    let p = model.params();
+    let mut rng = Lcg(20240611);
+    let mut column =
+        |lo: f64, hi: f64| -> Vec<f64> { (0..n).map(|_| lo + (hi - lo) * rng.next()).collect() };
+    [
+        column(0.3 * p.FNOMIN, 1.5 * p.FNOMIN),
+        column(-0.3, 0.3),
+        column(-0.25, 0.25),
+        column(-0.05, 0.05),
+        vec![0.0; n],
+        vec![p.LONGVL; n],
+        vec![p.INFLPRES; n],
+    ]
+}
+
+/// The points as a batch.
+fn batch(c: &[Vec<f64>; 7]) -> BatchInput<'_> {
+    BatchInput {
+        fz: &c[0],
+        kappa: &c[1],
+        alpha: &c[2],
+        gamma: &c[3],
+        phit: &c[4],
+        vx: &c[5],
+        p: &c[6],
+        omega: None,
+    }
+}
+
+/// Nanoseconds a point of the scalar path over the points `c`, one point at a time, working out `outputs`.
+fn scalar_ns(model: &Model, c: &[Vec<f64>; 7], outputs: Outputs) -> f64 {
+    let n = c[0].len();
+    let mut sink = 0.0;
+    let ns = ns_per_point(n, || {
+        for (i, &fz) in c[0].iter().enumerate() {
+            let input = Input {
+                fz,
+                kappa: c[1][i],
+                alpha: c[2][i],
+                gamma: c[3][i],
+                phit: c[4][i],
+                vx: c[5][i],
+                p: c[6][i],
+                omega: None,
+            };
+            sink += model.evaluate_outputs(&input, outputs).fx;
+        }
+    });
+    std::hint::black_box(sink);
+    ns
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let n: usize = match std::env::args().nth(1) {
         Some(arg) => arg.parse()?,
         None => 1_000_000,
     };
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../examples/MagicFormula61_Parameters.tir"
-    );
-    let tyre = read_tir(std::path::Path::new(path))?;
-    let opts = Options {
-        formulation: Formulation::of(tyre.format),
-        ..Options::default()
-    };
-    let model = Model::new(tyre.params.clone(), opts)?;
-    let p = model.params();
-    let mut rng = Lcg(20240611);
-    let mut column =
-        |lo: f64, hi: f64| -> Vec<f64> { (0..n).map(|_| lo + (hi - lo) * rng.next()).collect() };
-    let fz = column(0.3 * p.FNOMIN, 1.5 * p.FNOMIN);
-    let kappa = column(-0.3, 0.3);
-    let alpha = column(-0.25, 0.25);
-    let gamma = column(-0.05, 0.05);
-    let phit = vec![0.0; n];
-    let vx = vec![p.LONGVL; n];
-    let pressure = vec![p.INFLPRES; n];
-    let inputs = BatchInput {
-        fz: &fz,
-        kappa: &kappa,
-        alpha: &alpha,
-        gamma: &gamma,
-        phit: &phit,
-        vx: &vx,
-        p: &pressure,
-        omega: None,
-    };
+    let path = "../../examples/MagicFormula61_Parameters.tir";
+    let model = model_of(path)?;
+    let c = points(&model, n);
+    let inputs = batch(&c);
     let all: Vec<usize> = (0..N_OUTPUTS).collect();
     let forces: Vec<usize> = ["fx", "fy", "mz", "mx", "my"]
         .iter()
         .map(|name| Outputs::index_of(name))
         .collect::<Result<_, _>>()?;
     let mut out = vec![0.0; N_OUTPUTS * n];
-    let scalar = ns_per_point(n, || {
-        for i in 0..n {
-            let row = model.evaluate(&Input {
-                fz: fz[i],
-                kappa: kappa[i],
-                alpha: alpha[i],
-                gamma: gamma[i],
-                phit: 0.0,
-                vx: p.LONGVL,
-                p: p.INFLPRES,
-                omega: None,
-            });
-            out[i] = row.fx;
-        }
-    });
+    let scalar = scalar_ns(&model, &c, Outputs::ALL);
     println!("{n} combined-slip points of {path}, fastest of {RUNS} runs");
     println!("  scalar path (Model::evaluate per point), all {} outputs, 1 thread: {scalar:7.1} ns/point", OUTPUT_NAMES.len());
     for (what, columns) in [("all outputs", &all), ("forces only", &forces)] {
@@ -105,6 +129,22 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             });
             println!("  evaluate_columns, {what:11}, {threads} thread(s): {ns:7.1} ns/point ({:5.2} x scalar)", scalar / ns);
         }
+    }
+    // The other formulations' forces and moments through the kernel (docs/simd.md#coverage)
+    for path in [
+        "tests/data/tir/MagicFormula62_Parameters.tir",
+        "tests/data/tir/MagicFormula52_Parameters.tir",
+    ] {
+        let model = model_of(path)?;
+        let c = points(&model, n);
+        let inputs = batch(&c);
+        let scalar = scalar_ns(&model, &c, Outputs::FORCES);
+        let out = &mut out[..forces.len() * n];
+        let ns = ns_per_point(n, || {
+            evaluate_columns(&model, &inputs, &forces, out, 1).expect("inputs of equal length");
+        });
+        let name = path.rsplit('/').next().unwrap_or(path);
+        println!("  {name}, forces only, 1 thread: evaluate_columns {ns:7.1} ns/point, scalar path {scalar:7.1} ({:5.2} x scalar)", scalar / ns);
     }
     Ok(())
 }
