@@ -144,7 +144,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             evaluate_columns(&model, &inputs, &forces, out, 1).expect("inputs of equal length");
         });
         let name = path.rsplit('/').next().unwrap_or(path);
-        println!("  {name}, forces only, 1 thread: evaluate_columns {ns:7.1} ns/point, scalar path {scalar:7.1} ({:5.2} x scalar)", scalar / ns);
+        let ratio = scalar / ns;
+        println!("  {name}, forces only, 1 thread: evaluate_columns {ns:7.1} ns/point, scalar path {scalar:7.1} ({ratio:5.2} x)");
     }
     Ok(())
 }

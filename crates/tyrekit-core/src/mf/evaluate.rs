@@ -445,9 +445,9 @@ pub struct BatchInput<'a> {
 }
 
 /// Evaluate every point of `inputs` into the rows of `out` (one row of [`N_OUTPUTS`] per point, in
-/// [`super::OUTPUT_NAMES`] order). No allocation per point. The outputs the batch kernel covers for the model
-/// (docs/simd.md#coverage) go through it, eight points at a time, the answers [`Model::evaluate`]'s to 1e-13
-/// (docs/simd.md#agreement); the others are [`Model::evaluate`]'s.
+/// [`super::OUTPUT_NAMES`] order). No allocation per point. The points go through the batch kernel, eight at a
+/// time, where it covers the model's options (docs/simd.md#coverage): the answers are
+/// [`Model::evaluate`]'s to 1e-13 (docs/simd.md#agreement).
 pub fn evaluate_batch(
     model: &Model,
     inputs: &BatchInput,
@@ -458,23 +458,14 @@ pub fn evaluate_batch(
     Ok(())
 }
 
-/// Points `start .. start + rows.len()` of `inputs` into `rows`: the outputs the batch kernel covers for the model
-/// through it, the others one point at a time on the scalar path (docs/simd.md#coverage).
+/// Points `start .. start + rows.len()` of `inputs` into `rows`: through the batch kernel where it covers the
+/// model's options (docs/simd.md#coverage), else one at a time.
 fn evaluate_rows(model: &Model, inputs: &BatchInput, start: usize, rows: &mut [[f64; N_OUTPUTS]]) {
-    let by_kernel = lanes::covered(model);
-    if by_kernel != Outputs::NONE {
-        lanes::evaluate_rows(model, inputs, &Needs::of(model, by_kernel), start, rows);
-    }
-    if by_kernel == Outputs::ALL {
-        return;
-    }
-    let rest = Needs::of(model, !by_kernel);
-    for (j, row) in rows.iter_mut().enumerate() {
-        let scalar = model.work_out(&inputs.point(start + j), &rest).to_array();
-        for (c, value) in row.iter_mut().enumerate() {
-            if !by_kernel.contains(Outputs::at(c)) {
-                *value = scalar[c];
-            }
+    if lanes::covers(model) {
+        lanes::evaluate_rows(model, inputs, start, rows);
+    } else {
+        for (j, row) in rows.iter_mut().enumerate() {
+            *row = model.evaluate(&inputs.point(start + j)).to_array();
         }
     }
 }
@@ -502,9 +493,9 @@ pub fn evaluate_batch_parallel(
 
 /// Evaluate the outputs `columns` (positions in [`super::OUTPUT_NAMES`], in the order wanted) of every point of
 /// `inputs` into the column-major (k, N) buffer `out`: `out[j * N + i]` is output `columns[j]` of point `i`.
-/// The outputs the batch kernel covers for the model (docs/simd.md#coverage) go through it, eight points at a
-/// time; the others take the scalar path; either way only what those outputs need is worked out
-/// (docs/outputs.md#selection) and each value is to the bit [`evaluate_batch`]'s. Threads as
+/// Where the batch kernel covers the model's options (docs/simd.md#coverage) the points go through it, eight at a
+/// time, and each value is [`evaluate_batch`]'s; elsewhere only what those outputs need is worked out
+/// (docs/outputs.md#selection), each value to the bit that of [`Model::evaluate`]. Threads as
 /// [`evaluate_batch_parallel`], the answers independent of the split.
 pub fn evaluate_columns(
     model: &Model,
@@ -542,9 +533,11 @@ pub fn evaluate_variants(
     if k == 0 || n == 0 {
         return Ok(());
     }
+    let asked = Outputs::from_indices(columns);
     let chunk = chunk_len(n, threads.div_ceil(models.len()));
     let mut pieces = Vec::new();
     for (model, block) in models.iter().zip(out.chunks_mut(k * n)) {
+        let need = Needs::of(model, asked);
         let mut parts: Vec<Vec<&mut [f64]>> = Vec::new();
         for column in block.chunks_mut(n) {
             for (c, part) in column.chunks_mut(chunk).enumerate() {
@@ -558,32 +551,25 @@ pub fn evaluate_variants(
             parts
                 .into_iter()
                 .enumerate()
-                .map(|(c, piece)| (model, c * chunk, piece)),
+                .map(|(c, piece)| (model, need, c * chunk, piece)),
         );
     }
-    in_parallel(pieces.into_iter(), threads, |(model, start, piece)| {
-        // The columns the kernel covers through it, the others on the scalar path (docs/simd.md#coverage).
-        let by_kernel = lanes::covered(model);
-        let (kernel, scalar): (Vec<_>, Vec<_>) = piece
-            .into_iter()
-            .zip(columns.iter().copied())
-            .partition(|(_, c)| by_kernel.contains(Outputs::at(*c)));
-        if !kernel.is_empty() {
-            let (mut parts, columns): (Vec<&mut [f64]>, Vec<usize>) = kernel.into_iter().unzip();
-            let need = Needs::of(model, Outputs::from_indices(&columns));
-            lanes::evaluate_columns(model, inputs, &need, &columns, start, &mut parts);
-        }
-        if !scalar.is_empty() {
-            let (mut parts, columns): (Vec<&mut [f64]>, Vec<usize>) = scalar.into_iter().unzip();
-            let need = Needs::of(model, Outputs::from_indices(&columns));
-            for i in 0..parts.first().map_or(0, |part| part.len()) {
-                let row = model.work_out(&inputs.point(start + i), &need).to_array();
-                for (part, &c) in parts.iter_mut().zip(&columns) {
-                    part[i] = row[c];
+    in_parallel(
+        pieces.into_iter(),
+        threads,
+        |(model, need, start, mut piece)| {
+            if lanes::covers(model) {
+                lanes::evaluate_columns(model, inputs, &need, columns, start, &mut piece);
+            } else {
+                for i in 0..piece.first().map_or(0, |part| part.len()) {
+                    let row = model.work_out(&inputs.point(start + i), &need).to_array();
+                    for (part, &c) in piece.iter_mut().zip(columns) {
+                        part[i] = row[c];
+                    }
                 }
             }
-        }
-    });
+        },
+    );
     Ok(())
 }
 

@@ -4,7 +4,7 @@ use super::{N_OUTPUTS, OUTPUT_NAMES};
 
 /// A set of outputs, by position in [`OUTPUT_NAMES`]; [`Model::evaluate_outputs`](super::Model::evaluate_outputs)
 /// works out only what they need (docs/outputs.md#selection). One constant per output (`Outputs::FX`, ...), and
-/// [`Outputs::ALL`], [`Outputs::FORCES`]; `|` joins sets, `&` intersects them, `!` is the complement.
+/// [`Outputs::ALL`], [`Outputs::FORCES`]; `|` joins sets.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct Outputs(u32);
 
@@ -87,21 +87,6 @@ impl std::ops::BitOr for Outputs {
     type Output = Outputs;
     fn bitor(self, other: Outputs) -> Outputs {
         Outputs(self.0 | other.0)
-    }
-}
-
-impl std::ops::BitAnd for Outputs {
-    type Output = Outputs;
-    fn bitand(self, other: Outputs) -> Outputs {
-        Outputs(self.0 & other.0)
-    }
-}
-
-/// The outputs not in the set.
-impl std::ops::Not for Outputs {
-    type Output = Outputs;
-    fn not(self) -> Outputs {
-        Outputs(!self.0 & Outputs::ALL.0)
     }
 }
 

@@ -89,9 +89,9 @@ pub(crate) fn loaded_radius(
 }
 
 /// Steps of the downward scan for the MF 6.2 loaded radius (each a quarter of the linear deflection).
-const RL_SCAN_STEPS: usize = 400;
+pub(crate) const RL_SCAN_STEPS: usize = 400;
 /// Refinement steps of the MF 6.2 loaded radius (converges to rounding in far fewer).
-const RL_REFINE_STEPS: usize = 100;
+pub(crate) const RL_REFINE_STEPS: usize = 100;
 
 /// The MF 6.2 load F_z(R_l) and deflection rho_z at loaded radius `rl` (TNO MF-Tyre/MF-Swift 6.2 equation manual
 /// via MFeval; docs/outputs.md#vertical-62).

@@ -7,10 +7,11 @@
 
 use super::simd::math::{atan, cbrt, cos, exp, pow, sin, tan};
 use super::simd::{Lanes, Mask};
+use crate::mf::contact_patch::length_coefficients_52;
 use crate::mf::evaluate::Model;
 use crate::mf::variant::{CamberInput, SlipAngleInput};
 use crate::mf::vertical::RHO_AT_ZERO_LOAD;
-use crate::mf::{rolling_radius, EPS};
+use crate::mf::{rolling_radius, vertical_62, EPS};
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, PI};
 
 /// The inputs of one chunk, every lane an operating point (finite numbers).
@@ -654,7 +655,127 @@ pub(super) fn deflection(
     (rho, rl, target / rho)
 }
 
-/// `contact_patch::contact_patch` of MF 6.1 (docs/outputs.md#contact-patch): (2a, 2b).
+/// What the MF 6.2 load model takes of a point besides the loaded radius (`vertical_62::load`).
+#[derive(Clone, Copy)]
+pub(super) struct Vertical62 {
+    pub r_omega: Lanes,
+    pub omega: Lanes,
+    pub fx: Lanes,
+    pub fy: Lanes,
+    /// |tan gamma|, the same at every loaded radius.
+    pub tan_gamma: Lanes,
+}
+
+/// `vertical_62::load`: the MF 6.2 load F_z(R_l) and deflection rho_z at loaded radius `rl` (docs/outputs.md#vertical-62).
+#[inline(always)]
+fn load_62(m: &Model, pt: &Point, v: &Vertical62, rl: Lanes) -> (Lanes, Lanes) {
+    let p = &m.p;
+    let r0 = p.UNLOADED_RADIUS;
+    let fz0 = p.FNOMIN;
+    let g = pt.gamma;
+    let r_omega = v.r_omega;
+    let ratio = rl / r_omega;
+    let s_fy_gamma = (p.Q_FYS1 + p.Q_FYS2 * ratio + p.Q_FYS3 * ratio * ratio) * g;
+    let rho_free = (r_omega - rl).max(0.0);
+    let tread_width = (1.075 - 0.5 * p.ASPECT_RATIO) * p.WIDTH;
+    let reach = p.Q_CAM1 * r_omega + p.Q_CAM2 * r_omega * r_omega;
+    let lift = (p.Q_CAM1 * rl + p.Q_CAM2 * rl * rl) / reach;
+    let camber_lift = g
+        .eq(0.0)
+        .or(reach.eq(0.0))
+        .select(0.0, lift * lift * (tread_width / 8.0) * v.tan_gamma); // the 0/0 at zero camber
+    let rho = (rho_free + camber_lift - p.Q_CAM3 * rho_free * g.abs()).max(0.0);
+    let x = rho / r0;
+    let lateral = pow(x, p.Q_FCY2) * p.Q_FCY * (v.fy - s_fy_gamma) / fz0;
+    let cx = p.Q_FCX * v.fx / fz0;
+    let correction = (1.0 + p.Q_V2 * (r0 / p.LONGVL) * v.omega.abs() - cx * cx - lateral * lateral)
+        * (1.0 + p.PFZ1 * pt.dpi);
+    let fz = correction * (m.qfz1 * x + p.Q_FZ2 * x * x) * fz0;
+    let none = rho.eq(0.0);
+    (none.select(0.0, fz), none.select(0.0, rho))
+}
+
+/// `vertical_62::loaded_radius`, the MF 6.2 vertical model (docs/outputs.md#vertical-62): (rho_z, R_l, C_z), R_l
+/// the physical root of F_z(R_l) = F_z. Each lane scans down from R_Omega to a sign change and refines its bracket
+/// (Illinois regula falsi) until its own stopping rule holds, and stays put while the others go on, so that it
+/// takes the steps of the scalar path.
+#[inline(always)]
+pub(super) fn loaded_radius_62(
+    m: &Model,
+    pt: &Point,
+    omega: Lanes,
+    fx: Lanes,
+    fy: Lanes,
+) -> (Lanes, Lanes, Lanes) {
+    let v = Vertical62 {
+        r_omega: free_radius(m, omega),
+        omega,
+        fx,
+        fy,
+        tan_gamma: tan(pt.gamma).abs(),
+    };
+    let target = pt.fz;
+    let step = 0.25 * target / m.p.VERTICAL_STIFFNESS;
+    let (f_omega, rho_omega) = load_62(m, pt, &v, v.r_omega);
+    let (mut hi, mut g_hi) = (v.r_omega, f_omega - target);
+    let zero = target.eq(0.0); // docs/inputs-and-limits.md#zero-load
+                               // Camber alone already deflects the tyre beyond the target at R_Omega (or the model is degenerate).
+    let at_r_omega = !g_hi.lt(0.0).and(step.gt(0.0));
+    let (mut lo, mut g_lo) = (hi, g_hi);
+    let mut scanning = !zero.or(at_r_omega);
+    let searching = scanning;
+    for _ in 0..vertical_62::RL_SCAN_STEPS {
+        if !scanning.any() {
+            break;
+        }
+        let next = (hi - step).max(0.0);
+        let g = load_62(m, pt, &v, next).0 - target;
+        lo = scanning.select(next, lo);
+        g_lo = scanning.select(g, g_lo);
+        let on = scanning.and(!g.ge(0.0).or(next.eq(0.0)));
+        hi = on.select(next, hi);
+        g_hi = on.select(g, g_hi);
+        scanning = on;
+    }
+    let reached = g_lo.ge(0.0);
+    let mut refining = searching.and(reached);
+    let mut side = Lanes::splat(0.0);
+    for _ in 0..vertical_62::RL_REFINE_STEPS {
+        refining = refining.and(!(hi - lo).le(4.0 * f64::EPSILON * hi));
+        if !refining.any() {
+            break;
+        }
+        let rl = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+        let rl = rl.gt(lo).and(rl.lt(hi)).select(rl, 0.5 * (lo + hi));
+        let g = load_62(m, pt, &v, rl).0 - target;
+        let up = refining.and(g.ge(0.0));
+        let down = refining.and(!g.ge(0.0));
+        g_hi = up.and(side.eq(1.0)).select(g_hi * 0.5, g_hi);
+        lo = up.select(rl, lo);
+        g_lo = up.select(g, g_lo);
+        g_lo = down.and(side.eq(-1.0)).select(g_lo * 0.5, g_lo);
+        hi = down.select(rl, hi);
+        g_hi = down.select(g, g_hi);
+        side = up.select(1.0, down.select(-1.0, side));
+    }
+    let (f_lo, rho_lo) = load_62(m, pt, &v, lo);
+    let (f_hi, rho_hi) = load_62(m, pt, &v, hi);
+    let closer = (f_lo - target).abs().le((f_hi - target).abs());
+    let rl = closer.select(lo, hi);
+    let rho = closer.select(rho_lo, rho_hi);
+    // no load as high as the target above the rim: not a tyre state
+    let (rho, rl) = (reached.select(rho, f64::NAN), reached.select(rl, f64::NAN));
+    let rho = at_r_omega.select(rho_omega, rho);
+    let rl = at_r_omega.select(v.r_omega, rl);
+    let cz = target / rho;
+    (
+        zero.select(RHO_AT_ZERO_LOAD, rho),
+        zero.select(v.r_omega, rl),
+        zero.select(0.0, cz),
+    )
+}
+
+/// `contact_patch::contact_patch` (docs/outputs.md#contact-patch): (2a, 2b).
 #[inline(always)]
 pub(super) fn contact_patch(m: &Model, pt: &Point, cz: Lanes) -> (Lanes, Lanes) {
     let p = &m.p;
@@ -663,6 +784,14 @@ pub(super) fn contact_patch(m: &Model, pt: &Point, cz: Lanes) -> (Lanes, Lanes) 
     let fz = (r0 - pt.fz_raw / cz)
         .lt(p.RIM_RADIUS + p.BOTTOM_OFFST)
         .select(bottom * cz, pt.fz_raw);
+    if m.forms.geometry_52 {
+        let (q_a1, q_a2) = length_coefficients_52(p);
+        let load = fz / p.FNOMIN;
+        return (
+            2.0 * r0 * (q_a2 * load + q_a1 * load.sqrt()),
+            Lanes::splat(p.WIDTH),
+        );
+    }
     let q = fz / (cz * r0);
     let a = r0 * (p.Q_RA2 * q + p.Q_RA1 * q.sqrt());
     let b = p.WIDTH * (p.Q_RB2 * q + p.Q_RB1 * cbrt(q));
@@ -680,6 +809,33 @@ pub(super) fn carcass_stiffness(m: &Model, pt: &Point) -> (Lanes, Lanes) {
     let cy =
         p.LATERAL_STIFFNESS * (1.0 + p.PCFY1 * dfz + p.PCFY2 * dfz * dfz) * (1.0 + p.PCFY3 * dpi);
     (cx, cy)
+}
+
+/// `carcass::relaxation_lengths` (docs/outputs.md#relaxation): (sigma_x, sigma_y) from the slip and carcass
+/// stiffnesses, or from PTX1..3, PTY1..2 for MF 5.2.
+#[inline(always)]
+pub(super) fn relaxation_lengths(
+    m: &Model,
+    pt: &Point,
+    kxk: Lanes,
+    kya: Lanes,
+    cx: Lanes,
+    cy: Lanes,
+) -> (Lanes, Lanes) {
+    let p = &m.p;
+    if m.forms.geometry_52 {
+        let r0 = p.UNLOADED_RADIUS;
+        let load = pt.fz / p.FNOMIN;
+        let sigma_x = (p.PTX1 + p.PTX2 * pt.dfz) * exp(-p.PTX3 * pt.dfz) * p.LSGKP * r0 * load;
+        let sigma_y = p.PTY1
+            * sin(2.0 * atan(pt.fz / (p.PTY2 * pt.fz0_adapted)))
+            * (1.0 - p.PKY3 * pt.gamma.abs())
+            * r0
+            * p.LFZO
+            * p.LSGAL;
+        return (sigma_x, sigma_y);
+    }
+    ((kxk / cx).abs(), (kya / cy).abs())
 }
 
 /// Whether every lane of `pt` has gamma* = 0 and a zero camber shift, where F_y0 at gamma* = 0 is F_y0.

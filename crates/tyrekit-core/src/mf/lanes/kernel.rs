@@ -158,10 +158,12 @@ fn chunk(m: &Model, x: &Inputs, need: &Needs) -> OutputLanes<Lanes> {
     } else {
         nan
     };
-    let (rho, rl, cz) = if need.vertical {
-        equations::deflection(m, &pt, omega, fx, fy)
-    } else {
+    let (rho, rl, cz) = if !need.vertical {
         (nan, nan, nan)
+    } else if m.forms.vertical_62 {
+        equations::loaded_radius_62(m, &pt, omega, fx, fy)
+    } else {
+        equations::deflection(m, &pt, omega, fx, fy)
     };
     let (two_a, two_b) = if need.asked.intersects(Outputs::TWO_A | Outputs::TWO_B) {
         equations::contact_patch(m, &pt, cz0)
@@ -174,7 +176,7 @@ fn chunk(m: &Model, x: &Inputs, need: &Needs) -> OutputLanes<Lanes> {
         (nan, nan)
     };
     let (sigmax, sigmay) = if need.asked.intersects(Outputs::SIGMAX | Outputs::SIGMAY) {
-        ((long.kxk / cx).abs(), (lat.kya / cy).abs()) // docs/outputs.md#relaxation
+        equations::relaxation_lengths(m, &pt, long.kxk, lat.kya, cx, cy)
     } else {
         (nan, nan)
     };

@@ -1,11 +1,12 @@
 //! The batch kernel (docs/simd.md): [`W`] operating points at a time through the equations of `equations`, the
 //! scalar model over lanes, in the order of `Model::evaluate`.
 //!
-//! [`covered`] says which outputs it works out for a model (docs/simd.md#coverage); the batch entries take the
-//! scalar path for the others. The entries [`evaluate_rows`] (every output, a row per point) and [`evaluate_columns`] (the
+//! [`covers`] says which options it evaluates (docs/simd.md#coverage); the batch entries take the scalar path
+//! for the others. The entries [`evaluate_rows`] (every output, a row per point) and [`evaluate_columns`] (the
 //! outputs asked for, a column each, working out only what they need) pick the widest vector extension of the
-//! CPU once per call (docs/simd.md#dispatch). The chunk loop (`kernel.rs`) and the equations (`equations.rs`)
-//! are one source compiled in three backend modules, one for each implementation of the lanes in `crate::simd`.
+//! CPU once per call (docs/simd.md#dispatch). The chunk loop (`kernel.rs`) and the
+//! equations (`equations.rs`) are one source compiled in three backend modules, one for each implementation of
+//! the lanes in `crate::simd`.
 
 #[cfg(test)]
 mod tests;
@@ -20,22 +21,10 @@ mod avx2;
 mod avx512;
 mod portable;
 
-/// The outputs the kernel works out for `m` here (docs/simd.md#coverage): none with turn slip, or where the CPU
-/// does not fuse multiply-adds in hardware (docs/simd.md#fma); all but the vertical ones for the MF 6.2 vertical
-/// model (MF 6.2 and MF 5.2 files) and all but the contact patch and relaxation lengths for MF 5.2's forms of
-/// them. The batch entries work out the others on the scalar path.
-pub(crate) fn covered(m: &Model) -> Outputs {
-    if !fma_in_hardware() || m.opts.turn_slip {
-        return Outputs::NONE;
-    }
-    let mut covered = Outputs::ALL;
-    if m.forms.vertical_62 {
-        covered = covered & !(Outputs::RHO | Outputs::RL | Outputs::CZ);
-    }
-    if m.forms.geometry_52 {
-        covered = covered & !(Outputs::TWO_A | Outputs::TWO_B | Outputs::SIGMAX | Outputs::SIGMAY);
-    }
-    covered
+/// Whether the kernel evaluates `m` here: every formulation and option set but turn slip (docs/simd.md#coverage),
+/// where the CPU fuses multiply-adds in hardware (docs/simd.md#fma).
+pub(crate) fn covers(m: &Model) -> bool {
+    fma_in_hardware() && !m.opts.turn_slip
 }
 
 /// Whether `f64::mul_add` is an instruction here rather than libm's exact software form (docs/simd.md#fma):
@@ -52,19 +41,18 @@ fn fma_in_hardware() -> bool {
 }
 
 /// Evaluate points `start .. start + out.len()` of `inputs` into `out`, one row of every output per point;
-/// `need` must be `Needs::of(m, asked)` for outputs `asked` [`covered`] (the others are NaN), and `inputs` at
-/// least `start + out.len()` long.
+/// `m` must be [`covers`]ed and `inputs` at least `start + out.len()` long.
 pub(crate) fn evaluate_rows(
     m: &Model,
     inputs: &BatchInput,
-    need: &Needs,
     start: usize,
     out: &mut [[f64; N_OUTPUTS]],
 ) {
+    let need = Needs::of(m, Outputs::ALL);
     let job = Job {
         m,
         inputs,
-        need,
+        need: &need,
         start,
         n: out.len(),
     };
@@ -79,7 +67,7 @@ pub(crate) fn evaluate_rows(
 
 /// Evaluate outputs `columns` (positions in [`super::OUTPUT_NAMES`]) of points `start .. start + n` of
 /// `inputs` into `parts`, one slice of n values per column, working out what `need` asks for and no more
-/// (docs/outputs.md#selection); `need` must cover `columns`, which must be [`covered`], and `inputs` be at least
+/// (docs/outputs.md#selection); `m` must be [`covers`]ed, `need` cover `columns`, and `inputs` be at least
 /// `start + n` long.
 pub(crate) fn evaluate_columns(
     m: &Model,

@@ -5,7 +5,7 @@
 use super::super::evaluate::Needs;
 use super::super::variant::{CamberInput, Formulation, PlyConicity, SlipAngleInput, Variant};
 use super::super::{BatchInput, Input, Model, Options, Outputs, N_OUTPUTS, OUTPUT_NAMES};
-use super::{covered, evaluate_columns, evaluate_rows, Job};
+use super::{covers, evaluate_columns, evaluate_rows, Job};
 use crate::params::Params;
 use crate::simd::W;
 use crate::test_rng::Rng;
@@ -158,56 +158,13 @@ fn deviation(k: f64, s: f64, floor: f64) -> f64 {
     (k - s).abs() / (s.abs() + floor)
 }
 
-/// Outputs `asked` of points `0 .. n` of `inputs` through the kernel, a row per point (NaN for the others): the
-/// rows entry for all of them, the columns entry for a selection.
-fn kernel_rows(
-    model: &Model,
-    inputs: &BatchInput,
-    asked: Outputs,
-    n: usize,
-) -> Vec<[f64; N_OUTPUTS]> {
-    let need = Needs::of(model, asked);
-    assert!(covered(model).contains(asked) || !super::fma_in_hardware());
-    let mut rows = vec![[f64::NAN; N_OUTPUTS]; n];
-    if asked == Outputs::ALL {
-        evaluate_rows(model, inputs, &need, 0, &mut rows);
-        return rows;
-    }
-    let columns: Vec<usize> = (0..N_OUTPUTS)
-        .filter(|&j| asked.contains(Outputs::at(j)))
-        .collect();
-    let mut values = vec![0.0; columns.len() * n];
-    let mut parts: Vec<&mut [f64]> = values.chunks_mut(n).collect();
-    evaluate_columns(model, inputs, &need, &columns, 0, &mut parts);
-    for (part, &c) in values.chunks(n).zip(&columns) {
-        for (row, &v) in rows.iter_mut().zip(part) {
-            row[c] = v;
-        }
-    }
-    rows
-}
-
-/// Every output but `left`.
-fn all_but(left: Outputs) -> Outputs {
-    Outputs::from_indices(
-        &(0..N_OUTPUTS)
-            .filter(|&j| !left.contains(Outputs::at(j)))
-            .collect::<Vec<_>>(),
-    )
-}
-
-/// The parameter sets of the agreement test, each with its formulation and the outputs the kernel works out for it
-/// (docs/simd.md#coverage): the two reference files as MF 6.1 (every output) and as MF 6.2 (all but the vertical
-/// model's), and real MF 6.2, MF 5.2 and PAC2002 files (all but the vertical model's and, for MF 5.2, the contact
-/// patch and relaxation lengths).
-fn agreement_cases() -> Vec<(&'static str, Params, Formulation, Outputs)> {
-    let vertical = Outputs::RHO | Outputs::RL | Outputs::CZ;
-    let geometry_52 =
-        vertical | Outputs::TWO_A | Outputs::TWO_B | Outputs::SIGMAX | Outputs::SIGMAY;
+/// The parameter sets of the agreement test, each with its formulation: the two reference files as MF 6.1 and as
+/// MF 6.2, and real MF 6.2, MF 5.2 and PAC2002 files.
+fn agreement_cases() -> Vec<(&'static str, Params, Formulation)> {
     let mut cases = Vec::new();
     for (file, params) in files() {
-        cases.push((file, params.clone(), Formulation::Mf61, Outputs::ALL));
-        cases.push((file, params, Formulation::Mf62, all_but(vertical)));
+        cases.push((file, params.clone(), Formulation::Mf61));
+        cases.push((file, params, Formulation::Mf62));
     }
     let real = [
         (
@@ -229,13 +186,7 @@ fn agreement_cases() -> Vec<(&'static str, Params, Formulation, Outputs)> {
     ];
     for (file, text) in real {
         let tyre = parse_tir(text, file).expect("test file parses");
-        let formulation = Formulation::of(tyre.format);
-        let asked = if formulation == Formulation::Mf52 {
-            all_but(geometry_52)
-        } else {
-            all_but(vertical)
-        };
-        cases.push((file, tyre.params, formulation, asked));
+        cases.push((file, tyre.params, Formulation::of(tyre.format)));
     }
     cases
 }
@@ -245,7 +196,7 @@ fn kernel_matches_the_scalar_path_for_every_covered_option() {
     let mut rng = Rng(0x2545_f491_4f6c_dd1d);
     let n = 403; // not a multiple of the lane count: the last chunk is padded
     let mut worst = [(0.0f64, String::new()), (0.0f64, String::new())];
-    for (file, params, formulation, asked) in agreement_cases() {
+    for (file, params, formulation) in agreement_cases() {
         for opts in covered_options() {
             let opts = Options {
                 formulation,
@@ -256,7 +207,12 @@ fn kernel_matches_the_scalar_path_for_every_covered_option() {
             for given_omega in [false, true] {
                 let c = points(&params, n, &mut rng);
                 let inputs = batch(&c, given_omega);
-                let out = kernel_rows(&model, &inputs, asked, n);
+                assert!(
+                    covers(&model) || !super::fma_in_hardware(),
+                    "{file}, {opts:?}"
+                );
+                let mut out = vec![[0.0; N_OUTPUTS]; n];
+                evaluate_rows(&model, &inputs, 0, &mut out);
                 for (i, row) in out.iter().enumerate() {
                     let input = Input {
                         fz: c[0][i],
@@ -281,11 +237,16 @@ fn kernel_matches_the_scalar_path_for_every_covered_option() {
                     };
                     let steep =
                         opts.slip_angle == SlipAngleInput::Tangent && alpha.tan().abs() > 1e3;
-                    let far = far || steep;
+                    // The MF 6.2 vertical model takes rho_z = R_Omega - R_l from the root R_l: one ulp of R_l is
+                    // ulp(R_l)/rho_z of rho_z and C_z, beyond 1e-13 where R_l exceeds 1e2 rho_z (a small load, or a
+                    // wheel speed of 1e4 rad/s growing R_Omega to metres).
+                    let (rl, rho) = (
+                        reference[Outputs::index_of("rl").expect("an output")],
+                        reference[Outputs::index_of("rho").expect("an output")],
+                    );
+                    let cancelling = formulation != Formulation::Mf61 && rl > 1e2 * rho.abs();
+                    let far = far || steep || cancelling;
                     for (j, (&k, &s)) in row.iter().zip(&reference).enumerate() {
-                        if !asked.contains(Outputs::at(j)) {
-                            continue;
-                        }
                         let name = OUTPUT_NAMES[j];
                         let err = deviation(k, s, 1e-2 * scale(name, &params, input.fz));
                         let w = &mut worst[usize::from(far)];
@@ -346,14 +307,17 @@ fn bits<const K: usize>(rows: &[[f64; K]]) -> Vec<u64> {
 fn every_dispatch_path_gives_the_same_bits() {
     let mut rng = Rng(0x0123_4567_89ab_cdef);
     let n = 203;
-    for (_, params) in files() {
+    for (_, params, formulation) in agreement_cases() {
         for opts in [Options::default(), Options::book()] {
-            let model = Model::new(params.clone(), opts).expect("reference parameters are usable");
+            let opts = Options {
+                formulation,
+                ..opts
+            };
+            let model = Model::new(params.clone(), opts).expect("test parameters are usable");
             let c = points(&params, n, &mut rng);
             let inputs = batch(&c, false);
             let mut dispatched = vec![[0.0; N_OUTPUTS]; n];
-            let need = Needs::of(&model, Outputs::ALL);
-            evaluate_rows(&model, &inputs, &need, 0, &mut dispatched);
+            evaluate_rows(&model, &inputs, 0, &mut dispatched);
             let portable = rows_through(
                 |job, store| super::portable::chunks(job, store),
                 &model,
@@ -401,19 +365,17 @@ fn a_selection_gives_the_bits_of_every_output() {
         &["rl", "two_b", "sigmay", "omega"],
         &["mzr", "cz", "kxk", "muy"],
     ];
-    for (_, params) in files() {
+    for (_, params, formulation) in agreement_cases() {
         for opts in covered_options() {
-            let model = Model::new(params.clone(), opts).expect("reference parameters are usable");
+            let opts = Options {
+                formulation,
+                ..opts
+            };
+            let model = Model::new(params.clone(), opts).expect("test parameters are usable");
             let c = points(&params, n, &mut rng);
             let inputs = batch(&c, false);
             let mut every = vec![[0.0; N_OUTPUTS]; n];
-            evaluate_rows(
-                &model,
-                &inputs,
-                &Needs::of(&model, Outputs::ALL),
-                0,
-                &mut every,
-            );
+            evaluate_rows(&model, &inputs, 0, &mut every);
             for names in selections {
                 let columns: Vec<usize> = names
                     .iter()
