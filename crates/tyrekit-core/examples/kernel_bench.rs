@@ -1,6 +1,6 @@
 //! Cost per point of the batch entries from Rust, against the scalar path (`Model::evaluate`, one point at a
-//! time) in the same run: all outputs and the forces and moments alone, one thread and two; and the forces and
-//! moments of the MF 6.2 and MF 5.2 example files, one thread.
+//! time) in the same run: all outputs and the forces and moments alone, one thread and two; and the same of the
+//! MF 6.2 and MF 5.2 example files, one thread.
 //!
 //! Run: `cargo run --release -p tyrekit-core --example kernel_bench [-- POINTS]` (default 10^6).
 
@@ -130,7 +130,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             println!("  evaluate_columns, {what:11}, {threads} thread(s): {ns:7.1} ns/point ({:5.2} x scalar)", scalar / ns);
         }
     }
-    // The other formulations' forces and moments through the kernel (docs/simd.md#coverage)
+    // The other formulations through the kernel (docs/simd.md#coverage)
     for path in [
         "tests/data/tir/MagicFormula62_Parameters.tir",
         "tests/data/tir/MagicFormula52_Parameters.tir",
@@ -138,14 +138,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let model = model_of(path)?;
         let c = points(&model, n);
         let inputs = batch(&c);
-        let scalar = scalar_ns(&model, &c, Outputs::FORCES);
-        let out = &mut out[..forces.len() * n];
-        let ns = ns_per_point(n, || {
-            evaluate_columns(&model, &inputs, &forces, out, 1).expect("inputs of equal length");
-        });
         let name = path.rsplit('/').next().unwrap_or(path);
-        let ratio = scalar / ns;
-        println!("  {name}, forces only, 1 thread: evaluate_columns {ns:7.1} ns/point, scalar path {scalar:7.1} ({ratio:5.2} x)");
+        for (what, columns, outputs) in [
+            ("all outputs", &all, Outputs::ALL),
+            ("forces only", &forces, Outputs::FORCES),
+        ] {
+            let scalar = scalar_ns(&model, &c, outputs);
+            let out = &mut out[..columns.len() * n];
+            let ns = ns_per_point(n, || {
+                evaluate_columns(&model, &inputs, columns, out, 1).expect("inputs of equal length");
+            });
+            let ratio = scalar / ns;
+            println!("  {name}, {what}, 1 thread: evaluate_columns {ns:7.1} ns/point, scalar path {scalar:7.1} ({ratio:5.2} x)");
+        }
     }
     Ok(())
 }
