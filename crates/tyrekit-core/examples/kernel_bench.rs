@@ -149,7 +149,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 evaluate_columns(&model, &inputs, columns, out, 1).expect("inputs of equal length");
             });
             let ratio = scalar / ns;
-            println!("  {name}, {what}, 1 thread: evaluate_columns {ns:7.1} ns/point, scalar path {scalar:7.1} ({ratio:5.2} x)");
+            println!("  {name}, {what}, 1 thread: {ns:7.1} ns/point, scalar path {scalar:7.1} ({ratio:5.2} x)");
         }
     }
     Ok(())

@@ -666,7 +666,8 @@ pub(super) struct Vertical62 {
     pub tan_gamma: Lanes,
 }
 
-/// `vertical_62::load`: the MF 6.2 load F_z(R_l) and deflection rho_z at loaded radius `rl` (docs/outputs.md#vertical-62).
+/// `vertical_62::load`: the MF 6.2 load F_z(R_l) and deflection rho_z at loaded radius `rl`
+/// (docs/outputs.md#vertical-62).
 #[inline(always)]
 fn load_62(m: &Model, pt: &Point, v: &Vertical62, rl: Lanes) -> (Lanes, Lanes) {
     let p = &m.p;
@@ -719,7 +720,7 @@ pub(super) fn loaded_radius_62(
     let (f_omega, rho_omega) = load_62(m, pt, &v, v.r_omega);
     let (mut hi, mut g_hi) = (v.r_omega, f_omega - target);
     let zero = target.eq(0.0); // docs/inputs-and-limits.md#zero-load
-                               // Camber alone already deflects the tyre beyond the target at R_Omega (or the model is degenerate).
+                               // Camber alone already deflects the tyre beyond the target at R_Omega (or the model is degenerate)
     let at_r_omega = !g_hi.lt(0.0).and(step.gt(0.0));
     let (mut lo, mut g_lo) = (hi, g_hi);
     let mut scanning = !zero.or(at_r_omega);
