@@ -657,13 +657,13 @@ pub(super) fn deflection(
 
 /// What the MF 6.2 load model takes of a point besides the loaded radius (`vertical_62::load`).
 #[derive(Clone, Copy)]
-pub(super) struct Vertical62 {
-    pub r_omega: Lanes,
-    pub omega: Lanes,
-    pub fx: Lanes,
-    pub fy: Lanes,
+struct Vertical62 {
+    r_omega: Lanes,
+    omega: Lanes,
+    fx: Lanes,
+    fy: Lanes,
     /// |tan gamma|, the same at every loaded radius.
-    pub tan_gamma: Lanes,
+    tan_gamma: Lanes,
 }
 
 /// `vertical_62::load`: the MF 6.2 load F_z(R_l) and deflection rho_z at loaded radius `rl`
@@ -719,8 +719,9 @@ pub(super) fn loaded_radius_62(
     let step = 0.25 * target / m.p.VERTICAL_STIFFNESS;
     let (f_omega, rho_omega) = load_62(m, pt, &v, v.r_omega);
     let (mut hi, mut g_hi) = (v.r_omega, f_omega - target);
-    let zero = target.eq(0.0); // docs/inputs-and-limits.md#zero-load
-                               // Camber alone already deflects the tyre beyond the target at R_Omega (or the model is degenerate)
+    // docs/inputs-and-limits.md#zero-load
+    let zero = target.eq(0.0);
+    // Camber alone already deflects the tyre beyond the target at R_Omega (or the model is degenerate)
     let at_r_omega = !g_hi.lt(0.0).and(step.gt(0.0));
     let (mut lo, mut g_lo) = (hi, g_hi);
     let mut scanning = !zero.or(at_r_omega);
