@@ -1,6 +1,6 @@
 //! Cost per point of the batch entries from Rust, against the scalar path (`Model::evaluate`, one point at a
 //! time) in the same run: all outputs and the forces and moments alone, one thread and two; and the same of the
-//! MF 6.2 and MF 5.2 example files, one thread.
+//! MF 6.2 and MF 5.2 example files and of the MF 6.1 file with turn slip, one thread.
 //!
 //! Run: `cargo run --release -p tyrekit-core --example kernel_bench [-- POINTS]` (default 10^6).
 
@@ -38,17 +38,20 @@ fn ns_per_point(n: usize, mut f: impl FnMut()) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// The model of property file `path` (relative to this crate) with the file's formulation and default options.
-fn model_of(path: &str) -> Result<Model, Box<dyn std::error::Error>> {
+/// The model of property file `path` (relative to this crate) with the file's formulation and default options,
+/// turn slip on or off.
+fn model_of(path: &str, turn_slip: bool) -> Result<Model, Box<dyn std::error::Error>> {
     let tyre = read_tir(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path))?;
     let opts = Options {
         formulation: Formulation::of(tyre.format),
+        turn_slip,
         ..Options::default()
     };
     Ok(Model::new(tyre.params, opts)?)
 }
 
-/// `n` random combined-slip points for the tyre of `model`: (fz, kappa, alpha, gamma, phit, vx, p).
+/// `n` random combined-slip points for the tyre of `model`: (fz, kappa, alpha, gamma, phit, vx, p), the turn slip
+/// phi_t random where the model has turn slip on, else 0.
 fn points(model: &Model, n: usize) -> [Vec<f64>; 7] {
     let p = model.params();
     let mut rng = Lcg(20240611);
@@ -59,7 +62,11 @@ fn points(model: &Model, n: usize) -> [Vec<f64>; 7] {
         column(-0.3, 0.3),
         column(-0.25, 0.25),
         column(-0.05, 0.05),
-        vec![0.0; n],
+        if model.options().turn_slip {
+            column(-0.5, 0.5)
+        } else {
+            vec![0.0; n]
+        },
         vec![p.LONGVL; n],
         vec![p.INFLPRES; n],
     ]
@@ -108,7 +115,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         None => 1_000_000,
     };
     let path = "../../examples/MagicFormula61_Parameters.tir";
-    let model = model_of(path)?;
+    let model = model_of(path, false)?;
     let c = points(&model, n);
     let inputs = batch(&c);
     let all: Vec<usize> = (0..N_OUTPUTS).collect();
@@ -130,15 +137,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             println!("  evaluate_columns, {what:11}, {threads} thread(s): {ns:7.1} ns/point ({:5.2} x scalar)", scalar / ns);
         }
     }
-    // The other formulations through the kernel (docs/simd.md#coverage)
-    for path in [
-        "tests/data/tir/MagicFormula62_Parameters.tir",
-        "tests/data/tir/MagicFormula52_Parameters.tir",
+    // The other formulations, and turn slip, through the kernel (docs/simd.md#coverage)
+    for (path, turn_slip) in [
+        ("tests/data/tir/MagicFormula62_Parameters.tir", false),
+        ("tests/data/tir/MagicFormula52_Parameters.tir", false),
+        (path, true),
     ] {
-        let model = model_of(path)?;
+        let model = model_of(path, turn_slip)?;
         let c = points(&model, n);
         let inputs = batch(&c);
-        let name = path.rsplit('/').next().unwrap_or(path);
+        let file = path.rsplit('/').next().unwrap_or(path);
+        let name = if turn_slip {
+            format!("{file} with turn slip")
+        } else {
+            file.to_string()
+        };
         for (what, columns, outputs) in [
             ("all outputs", &all, Outputs::ALL),
             ("forces only", &forces, Outputs::FORCES),

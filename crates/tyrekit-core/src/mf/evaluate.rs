@@ -446,8 +446,8 @@ pub struct BatchInput<'a> {
 
 /// Evaluate every point of `inputs` into the rows of `out` (one row of [`N_OUTPUTS`] per point, in
 /// [`super::OUTPUT_NAMES`] order). No allocation per point. The points go through the batch kernel, eight at a
-/// time, where it covers the model's options (docs/simd.md#coverage): the answers are
-/// [`Model::evaluate`]'s to 1e-13 (docs/simd.md#agreement).
+/// time, where the CPU runs it (docs/simd.md#coverage): the answers are
+/// [`Model::evaluate`]'s to 1e-13, with turn slip 1e-12 (docs/simd.md#agreement).
 pub fn evaluate_batch(
     model: &Model,
     inputs: &BatchInput,
@@ -458,10 +458,10 @@ pub fn evaluate_batch(
     Ok(())
 }
 
-/// Points `start .. start + rows.len()` of `inputs` into `rows`: through the batch kernel where it covers the
-/// model's options (docs/simd.md#coverage), else one at a time.
+/// Points `start .. start + rows.len()` of `inputs` into `rows`: through the batch kernel where the CPU runs it
+/// (docs/simd.md#coverage), else one at a time.
 fn evaluate_rows(model: &Model, inputs: &BatchInput, start: usize, rows: &mut [[f64; N_OUTPUTS]]) {
-    if lanes::covers(model) {
+    if lanes::runs_here() {
         lanes::evaluate_rows(model, inputs, start, rows);
     } else {
         for (j, row) in rows.iter_mut().enumerate() {
@@ -493,7 +493,7 @@ pub fn evaluate_batch_parallel(
 
 /// Evaluate the outputs `columns` (positions in [`super::OUTPUT_NAMES`], in the order wanted) of every point of
 /// `inputs` into the column-major (k, N) buffer `out`: `out[j * N + i]` is output `columns[j]` of point `i`.
-/// Where the batch kernel covers the model's options (docs/simd.md#coverage) the points go through it, eight at a
+/// Where the CPU runs the batch kernel (docs/simd.md#coverage) the points go through it, eight at a
 /// time, and each value is [`evaluate_batch`]'s; elsewhere only what those outputs need is worked out
 /// (docs/outputs.md#selection), each value to the bit that of [`Model::evaluate`]. Threads as
 /// [`evaluate_batch_parallel`], the answers independent of the split.
@@ -558,7 +558,7 @@ pub fn evaluate_variants(
         pieces.into_iter(),
         threads,
         |(model, need, start, mut piece)| {
-            if lanes::covers(model) {
+            if lanes::runs_here() {
                 lanes::evaluate_columns(model, inputs, &need, columns, start, &mut piece);
             } else {
                 for i in 0..piece.first().map_or(0, |part| part.len()) {

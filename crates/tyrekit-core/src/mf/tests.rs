@@ -1320,8 +1320,7 @@ fn columns_hold_the_selected_outputs_of_every_point_whatever_the_split() {
         p: &p,
         omega: Some(&omega),
     };
-    // mz, fx, kxk, rho, re, sigmax, fy: rho and sigmax take the scalar path for MF 5.2, rho for MF 6.2, the rest
-    // the kernel (docs/simd.md#coverage)
+    // mz, fx, kxk, rho, re, sigmax, fy: outputs of every stage of the model (docs/outputs.md#selection)
     let columns = [5, 0, 28, 13, 12, 26, 1];
     let n = points.len();
     for opts in every_branch() {

@@ -13,9 +13,9 @@ use std::f64::consts::{FRAC_2_PI, FRAC_PI_2};
 
 /// epsilon_r of (4.98) and (4.104). MF-Tyre leaves it out and so divides 0 by 0 at phi_t = 0 and at zero load
 /// (docs/mfeval.md#turn-slip-guards); the seed's guard keeps those points finite.
-const EPS_R: f64 = 1e-6;
+pub(crate) const EPS_R: f64 = 1e-6;
 /// Floor of the spin moment M_z_phi_inf where MF-Tyre finds it negative (docs/mf-tyre-forms.md#spin-moment).
-const MZ_PHI_INF_FLOOR: f64 = 1e-6;
+pub(crate) const MZ_PHI_INF_FLOOR: f64 = 1e-6;
 
 /// The factors zeta_0 ... zeta_8 that section 4.3.3 substitutes into (4.E9)-(4.E78), with the spin quantities
 /// they are built from.

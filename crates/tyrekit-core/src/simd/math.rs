@@ -1,4 +1,4 @@
-//! Vector math over [`Lanes`]: atan, sin, cos, tan, exp, ln, pow and cbrt, branch-free, with the NaN and infinity
+//! Vector math over [`Lanes`]: atan, acos, sin, cos, tan, exp, ln, pow and cbrt, branch-free, with the NaN and infinity
 //! semantics of the f64 functions of `std` (libm); one source, compiled over each implementation of the lanes.
 //! The forms are those of the Cephes library (S. L. Moshier, *Methods and Programs for Mathematical Functions*,
 //! 1989): a range reduction, then a rational or polynomial approximation on the reduced range, every branch of
@@ -118,6 +118,13 @@ pub fn atan(x: Lanes) -> Lanes {
     let z = t * t;
     let r = t.mul_add(z * poly(z, &ATAN_G), t);
     (base + (r + more)).copysign(x)
+}
+
+/// arccos of every lane: 2 arctan(sqrt((1 - x)/(1 + x))), the half-angle form over [`atan`] (1 - x is exact where
+/// the result is small, 1 + x where it is near pi); NaN outside [-1, 1] as in libm.
+#[inline(always)]
+pub fn acos(x: Lanes) -> Lanes {
+    2.0 * atan(((1.0 - x) / (1.0 + x)).sqrt())
 }
 
 /// pi/4 in three parts (Cephes sin.c): the first two exact in a product with an integer below 2^27.

@@ -110,6 +110,11 @@ fn atan_is_within_its_bound_of_libm() {
 }
 
 #[test]
+fn acos_is_within_its_bound_of_libm() {
+    check("acos", 3.0, (-1.0, 1.0), math::acos, f64::acos);
+}
+
+#[test]
 fn sin_cos_tan_are_within_their_bounds_of_libm() {
     let d = (-20.0, 20.0);
     check("sin", 2.0, d, math::sin, f64::sin);

@@ -2,13 +2,14 @@
 //! `overturning`, `rolling`, `vertical`, `contact_patch`, `carcass`) over [`Lanes`], line by line and in the
 //! same order of operations, so that each lane rounds as the scalar path does except in the transcendental
 //! functions (docs/simd.md#accuracy). Branches on a lane's value are masks and selects; branches on the model
-//! (`Forms`, `Options`) stay branches. Without turn slip every zeta factor is 1 (docs/errata.md#zeta-off): a
-//! product with it is left out (it is exact), a sum keeps it, as the scalar order of operations does.
+//! (`Forms`, `Options`) stay branches. The turn-slip factors zeta are lanes too, every one 1 without turn slip
+//! (docs/errata.md#zeta-off), where a product with them is exact.
 
-use super::simd::math::{atan, cbrt, cos, exp, pow, sin, tan};
+use super::simd::math::{acos, atan, cbrt, cos, exp, pow, sin, tan};
 use super::simd::{Lanes, Mask};
 use crate::mf::contact_patch::length_coefficients_52;
 use crate::mf::evaluate::Model;
+use crate::mf::turn_slip::{EPS_R, MZ_PHI_INF_FLOOR};
 use crate::mf::variant::{CamberInput, SlipAngleInput};
 use crate::mf::vertical::RHO_AT_ZERO_LOAD;
 use crate::mf::{rolling_radius, vertical_62, EPS};
@@ -41,6 +42,7 @@ pub(super) struct Point {
     pub vx: Lanes,
     pub p: Lanes,
     pub ws: Lanes,
+    pub tan_alpha: Lanes,
     pub fz0_adapted: f64,
     pub dfz: Lanes,
     pub dpi: Lanes,
@@ -166,6 +168,7 @@ pub(super) fn prepare(m: &Model, x: &Inputs) -> Point {
         vx,
         p: pressure,
         ws,
+        tan_alpha,
         fz0_adapted,
         dfz,
         dpi,
@@ -231,6 +234,160 @@ pub(super) fn rolling_radius(
     (w, re)
 }
 
+/// `turn_slip::Zeta` over lanes: the factors zeta_0 ... zeta_8 with the spin quantities they are built from.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Zeta {
+    pub z0: Lanes,
+    pub z1: Lanes,
+    pub z2: Lanes,
+    pub z3: Lanes,
+    pub z5: Lanes,
+    pub z6: Lanes,
+    pub z7: Lanes,
+    pub z8: Lanes,
+    pub s_hy_phi: Lanes,
+    pub phi: Lanes,
+    pub eps_gamma: Lanes,
+}
+
+impl Zeta {
+    /// No spin: every zeta is 1 (`Zeta::NONE`).
+    #[inline(always)]
+    pub fn none() -> Zeta {
+        let one = Lanes::splat(1.0);
+        let zero = Lanes::splat(0.0);
+        Zeta {
+            z0: one,
+            z1: one,
+            z2: one,
+            z3: one,
+            z5: one,
+            z6: one,
+            z7: one,
+            z8: one,
+            s_hy_phi: zero,
+            phi: zero,
+            eps_gamma: zero,
+        }
+    }
+}
+
+/// `turn_slip::spin`: zeta_0 ... zeta_6 and S_Hy_phi at wheel speed `omega`, (4.75)-(4.91), (4.102), (4.105),
+/// (4.106) (zeta_7 = zeta_8 = 1 until [`spin_moment`]).
+#[inline(always)]
+pub(super) fn spin(m: &Model, pt: &Point, omega: Lanes) -> Zeta {
+    let p = &m.p;
+    let r0 = p.UNLOADED_RADIUS;
+    let dfz = pt.dfz;
+    let eps_gamma = p.PECP1 * (1.0 + p.PECP2 * dfz); // (4.90)
+    let lateral_speed = pt.vx * pt.tan_alpha;
+    let vc = (pt.vx * pt.vx + lateral_speed * lateral_speed).sqrt();
+    let vc_prime = if m.forms.book_spin_speed {
+        vc + m.forms.eps_v // (4.E6a)
+    } else {
+        // docs/mf-tyre-forms.md#spin-speed
+        pt.vx
+            .abs()
+            .lt(p.VXLOW)
+            .select(p.VXLOW * pt.vx.sgn_plus(), vc)
+    };
+    // (4.76) in ISO-W (docs/errata.md#eq-4-76)
+    let phi = -pt.phit - (1.0 - eps_gamma) * omega * sin(pt.gamma) / vc_prime;
+    let r_phi = r0 * phi;
+
+    let b_x_phi = p.PDXP1 * (1.0 + p.PDXP2 * dfz) * cos_atan(p.PDXP3 * pt.kappa); // (4.106)
+    let z1 = cos_atan(b_x_phi * r_phi); // (4.105)
+    let b_y_phi = p.PDYP1 * (1.0 + p.PDYP2 * dfz) * cos_atan(p.PDYP3 * pt.tan_alpha); // (4.78)
+    let r_phi_abs = r_phi.abs();
+    let z2 = cos_atan(b_y_phi * (r_phi_abs + p.PDYP4 * r_phi_abs.sqrt())); // (4.77), docs/errata.md#eq-4-77
+    let z3 = cos_atan(p.PKYP1 * r_phi * r_phi); // (4.79)
+
+    let c_hy_phi = p.PHYP1; // (4.85)
+    let d_hy_phi = (p.PHYP2 + p.PHYP3 * dfz) * pt.vx.sgn(); // (4.86)
+    let e_hy_phi = if m.opts.limits {
+        p.PHYP4.min(1.0) // (<= 1) of (4.87)
+    } else {
+        p.PHYP4 // (4.87)
+    };
+    let kya0 = cornering_stiffness(m, pt, Lanes::splat(0.0), z3); // docs/errata.md#eq-4-88
+    let kya0_prime = kya0 + EPS * kya0.sgn_plus(); // (4.E39)
+    let ky_r_phi0 = camber_stiffness(m, pt) / (1.0 - eps_gamma); // (4.89)
+    let b_hy_phi = ky_r_phi0 / (c_hy_phi * d_hy_phi * kya0_prime); // (4.88)
+    let s_hy_phi = d_hy_phi.eq(0.0).select(
+        0.0, // standing still (docs/mfeval.md#turn-slip-guards)
+        sine(b_hy_phi, c_hy_phi, d_hy_phi, Lanes::splat(e_hy_phi), r_phi) * pt.vx.sgn(), // (4.80)
+    );
+    let one = Lanes::splat(1.0);
+    Zeta {
+        z0: Lanes::splat(0.0), // (4.83)
+        z1,
+        z2,
+        z3,
+        z5: cos_atan(p.QDTP1 * r_phi), // (4.91)
+        z6: cos_atan(p.QBRP1 * r_phi), // (4.102)
+        z7: one,
+        z8: one,
+        s_hy_phi,
+        phi,
+        eps_gamma,
+    }
+}
+
+/// `turn_slip::spin_moment`: zeta_7 (4.104) and zeta_8 (4.92) from the spin moment, with mu_y of F_y0 (4.E23)
+/// and G_y_kappa (4.E59).
+#[inline(always)]
+pub(super) fn spin_moment(m: &Model, pt: &Point, z: &mut Zeta, muy: Lanes, g_y_kappa: Lanes) {
+    let p = &m.p;
+    let r0 = p.UNLOADED_RADIUS;
+    let fz = pt.fz_floor;
+    let forms = &m.forms;
+    let mut mz_phi_inf = p.QCRP1 * r0 * fz * (fz / pt.fz0_adapted).sqrt() * p.LMP; // (4.95)
+    if forms.book_spin_moment {
+        mz_phi_inf = mz_phi_inf * muy;
+    } else {
+        // docs/mf-tyre-forms.md#spin-moment
+        mz_phi_inf = mz_phi_inf * muy.abs();
+        mz_phi_inf = mz_phi_inf.lt(0.0).select(MZ_PHI_INF_FLOOR, mz_phi_inf);
+    }
+    let c_dr_phi = p.QDRP1; // (4.96)
+    let d_dr_phi = mz_phi_inf / (FRAC_PI_2 * c_dr_phi).sin(); // (4.94)
+    let kz_gamma_r0 = fz
+        * r0
+        * (p.QDZ8 + p.QDZ9 * pt.dfz + (p.QDZ10 + p.QDZ11 * pt.dfz) * pt.gamma.abs())
+        * p.LKZC; // (4.99) as printed (docs/mfeval.md#kzgr0)
+    let denominator = c_dr_phi * d_dr_phi * (1.0 - z.eps_gamma);
+    let b_dr_phi = kz_gamma_r0 / (denominator + EPS_R * denominator.sgn_plus()); // (4.98)
+    let d_r_phi = if forms.book_spin_moment {
+        let e_dr_phi = if m.opts.limits {
+            p.QDRP2.min(1.0)
+        } else {
+            p.QDRP2
+        }; // (4.97)
+        sine(
+            b_dr_phi,
+            c_dr_phi,
+            d_dr_phi,
+            Lanes::splat(e_dr_phi),
+            r0 * z.phi,
+        ) // (4.93)
+    } else {
+        // docs/mf-tyre-forms.md#spin-moment
+        sine(
+            b_dr_phi,
+            c_dr_phi,
+            d_dr_phi,
+            Lanes::splat(0.0),
+            r0 * pt.phit,
+        )
+    };
+    // (4.103)
+    let mz_phi_90 = mz_phi_inf * FRAC_2_PI * atan(p.QCRP2 * r0 * pt.phit.abs()) * g_y_kappa;
+    // (4.104), the argument held within [-1, 1] (docs/mfeval.md#turn-slip-guards)
+    let ratio = (mz_phi_90 / (d_r_phi.abs() + EPS_R)).clamp(-1.0, 1.0);
+    z.z7 = FRAC_2_PI * acos(ratio);
+    z.z8 = 1.0 + d_r_phi; // (4.92)
+}
+
 /// `longitudinal::PureLongitudinal` over lanes.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct PureLongitudinal {
@@ -250,7 +407,7 @@ impl PureLongitudinal {
 
 /// `longitudinal::pure`, (4.E9)-(4.E18).
 #[inline(always)]
-pub(super) fn longitudinal_pure(m: &Model, pt: &Point) -> PureLongitudinal {
+pub(super) fn longitudinal_pure(m: &Model, pt: &Point, z: &Zeta) -> PureLongitudinal {
     let p = &m.p;
     let (fz, dfz, dpi) = (pt.fz, pt.dfz, pt.dpi);
     let cx = p.PCX1 * p.LCX; // (4.E11)
@@ -261,7 +418,7 @@ pub(super) fn longitudinal_pure(m: &Model, pt: &Point) -> PureLongitudinal {
             * (1.0 - p.PDX3 * pt.gamma * pt.gamma)
             * pt.lmux_star, // (4.E13), docs/mf-tyre-forms.md#camber-symbol
     );
-    let dx = mux * fz; // (4.E12)
+    let dx = mux * fz * z.z1; // (4.E12)
     let kxk = fz
         * (p.PKX1 + p.PKX2 * dfz)
         * exp(p.PKX3 * dfz)
@@ -269,7 +426,7 @@ pub(super) fn longitudinal_pure(m: &Model, pt: &Point) -> PureLongitudinal {
         * p.LKX; // (4.E15)
     let bx = kxk / (cx * dx + EPS * dx.sgn_plus()); // (4.E16), docs/inputs-and-limits.md#epsilon
     let shx = (p.PHX1 + p.PHX2 * dfz) * p.LHX * pt.ws; // (4.E17), docs/inputs-and-limits.md#low-speed
-    let svx = fz * (p.PVX1 + p.PVX2 * dfz) * p.LVX * pt.lmux_prime * pt.ws; // (4.E18)
+    let svx = fz * (p.PVX1 + p.PVX2 * dfz) * p.LVX * pt.lmux_prime * z.z1 * pt.ws; // (4.E18)
     let kappa_x = pt.kappa + shx; // (4.E10)
     let mut ex =
         (p.PEX1 + p.PEX2 * dfz + p.PEX3 * dfz * dfz) * (1.0 - p.PEX4 * kappa_x.sgn()) * p.LEX; // (4.E14)
@@ -322,9 +479,9 @@ impl PureLateral {
     };
 }
 
-/// `lateral::cornering_stiffness` with zeta_3 = 1, (4.E25).
+/// `lateral::cornering_stiffness` with the turn-slip reduction `zeta3` (4.79), (4.E25).
 #[inline(always)]
-fn cornering_stiffness(m: &Model, pt: &Point, gamma_s: Lanes) -> Lanes {
+fn cornering_stiffness(m: &Model, pt: &Point, gamma_s: Lanes, zeta3: Lanes) -> Lanes {
     let p = &m.p;
     let (fz0a, dpi) = (pt.fz0_adapted, pt.dpi);
     p.PKY1
@@ -333,20 +490,28 @@ fn cornering_stiffness(m: &Model, pt: &Point, gamma_s: Lanes) -> Lanes {
         * (1.0 - p.PKY3 * gamma_s.abs())
         * sin(p.PKY4
             * atan((pt.fz / fz0a) / ((p.PKY2 + p.PKY5 * gamma_s * gamma_s) * (1.0 + p.PPY2 * dpi))))
+        * zeta3
         * p.LKY // (4.E25)
 }
 
-/// `lateral::camber_stiffness` of MF 6.1, (4.E30).
+/// `lateral::camber_stiffness`, (4.E30), or MF 5.2's from p_Hy3, p_Vy3, p_Vy4 (docs/outputs.md#mf52).
 #[inline(always)]
 fn camber_stiffness(m: &Model, pt: &Point) -> Lanes {
     let p = &m.p;
+    if m.forms.shift_52 {
+        let kya0 = p.PKY1
+            * pt.fz0_adapted
+            * sin(p.PKY4 * atan(pt.fz / (p.PKY2 * pt.fz0_adapted)))
+            * p.LKYC;
+        return (p.PHY3 * kya0 + pt.fz * (p.PVY3 + p.PVY4 * pt.dfz)) * p.LKYC;
+    }
     pt.fz * (p.PKY6 + p.PKY7 * pt.dfz) * (1.0 + p.PPY5 * pt.dpi) * p.LKYC // (4.E30)
 }
 
-/// `lateral::pure` without turn slip, (4.E19)-(4.E30) (MF 5.2's S_Hy with `shift_52`), at the actual camber or
-/// with gamma* = 0 (`flat`).
+/// `lateral::pure`, (4.E19)-(4.E30) (MF 5.2's S_Hy with `shift_52`), at the actual camber or with gamma* = 0
+/// (`flat`).
 #[inline(always)]
-pub(super) fn lateral_pure(m: &Model, pt: &Point, flat: bool) -> PureLateral {
+pub(super) fn lateral_pure(m: &Model, pt: &Point, flat: bool, z: &Zeta) -> PureLateral {
     let p = &m.p;
     let (fz, dfz, dpi) = (pt.fz, pt.dfz, pt.dpi);
     let (gamma_s, gamma_shift) = if flat {
@@ -355,14 +520,14 @@ pub(super) fn lateral_pure(m: &Model, pt: &Point, flat: bool) -> PureLateral {
         (pt.gamma_s, pt.gamma_shift)
     };
     let g2 = gamma_s * gamma_s;
-    let kya = cornering_stiffness(m, pt, gamma_s);
-    let svyg = fz * (p.PVY3 + p.PVY4 * dfz) * gamma_shift * p.LKYC * pt.lmuy_prime; // (4.E28), (4.119)
+    let kya = cornering_stiffness(m, pt, gamma_s, z.z3);
+    let svyg = fz * (p.PVY3 + p.PVY4 * dfz) * gamma_shift * p.LKYC * pt.lmuy_prime * z.z2; // (4.E28), (4.119)
     let kya_prime = kya + EPS * kya.sgn_plus(); // (4.E39)
-    let zeta4 = 1.0 - 0.0 * svyg / kya_prime; // (4.84) with S_Hy_phi = 0, zeta_0 = 1
+    let zeta4 = 1.0 + z.s_hy_phi - (1.0 - z.z0) * svyg / kya_prime; // (4.84)
     let camber_shift = if m.forms.shift_52 {
         p.PHY3 * gamma_shift * p.LKYC // MF 5.2 (docs/outputs.md#mf52)
     } else {
-        (camber_stiffness(m, pt) * gamma_shift - svyg) / kya_prime // (4.E27), docs/errata.md#eq-4e27
+        z.z0 * (camber_stiffness(m, pt) * gamma_shift - svyg) / kya_prime // (4.E27), docs/errata.md#eq-4e27
     };
     let dsvy = match m.ply {
         Some(e) => fz * ((e.pvy1 + e.pvy2 * dfz) - (p.PVY3 + p.PVY4 * dfz) * e.eq.gamma_con),
@@ -371,14 +536,14 @@ pub(super) fn lateral_pure(m: &Model, pt: &Point, flat: bool) -> PureLateral {
        // (4.E27), (4.81), (4.121), docs/inputs-and-limits.md#low-speed
     let shy =
         ((p.PHY1 + p.PHY2 * dfz) * p.LHY + camber_shift + zeta4 - 1.0 - dsvy / kya_prime) * pt.ws;
-    let svy = (fz * (p.PVY1 + p.PVY2 * dfz) * p.LVY * pt.lmuy_prime + svyg + dsvy) * pt.ws; // (4.E29), (4.120)
+    let svy = (fz * (p.PVY1 + p.PVY2 * dfz) * p.LVY * pt.lmuy_prime * z.z2 + svyg + dsvy) * pt.ws; // (4.E29), (4.120)
     let alpha_y = pt.alpha_s + shy; // (4.E20)
     let cy = p.PCY1 * p.LCY; // (4.E21)
     let muy = (p.PDY1 + p.PDY2 * dfz)
         * (1.0 + p.PPY3 * dpi + p.PPY4 * dpi * dpi)
         * (1.0 - p.PDY3 * g2)
         * pt.lmuy_star; // (4.E23)
-    let dy = muy * fz; // (4.E22)
+    let dy = muy * fz * z.z2; // (4.E22)
     let mut ey = (p.PEY1 + p.PEY2 * dfz)
         * (1.0 + p.PEY5 * g2 - (p.PEY3 + p.PEY4 * gamma_s) * alpha_y.sgn_plus())
         * p.LEY; // (4.E24)
@@ -417,14 +582,15 @@ pub(super) fn g_y_kappa(m: &Model, pt: &Point, gamma_s: Lanes) -> Lanes {
     weighting(b, c, e, shyk, pt.kappa) // (4.E59)-(4.E61)
 }
 
-/// `lateral::s_vy_kappa` without turn slip, (4.E66), (4.E67).
+/// `lateral::s_vy_kappa`, (4.E66), (4.E67).
 #[inline(always)]
-pub(super) fn s_vy_kappa(m: &Model, pt: &Point, muy: Lanes) -> Lanes {
+pub(super) fn s_vy_kappa(m: &Model, pt: &Point, muy: Lanes, z: &Zeta) -> Lanes {
     let p = &m.p;
     let dvyk = muy
         * pt.fz
         * (p.RVY1 + p.RVY2 * pt.dfz + p.RVY3 * pt.gamma_s)
-        * cos_atan(p.RVY4 * pt.alpha_s); // (4.E67)
+        * cos_atan(p.RVY4 * pt.alpha_s)
+        * z.z2; // (4.E67)
     dvyk * sin(p.RVY5 * atan(p.RVY6 * pt.kappa)) * p.LVYKA * pt.ws // (4.E66), docs/errata.md#eq-4e66
 }
 
@@ -445,11 +611,16 @@ impl Aligning {
     };
 }
 
-/// `aligning::combined` without turn slip, (4.E33)-(4.E47) and (4.E71)-(4.E78).
+/// `aligning::combined`, (4.E33)-(4.E47) and (4.E71)-(4.E78).
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the quantities of the force chain the torque is built from, as in `aligning::combined`"
+)]
 #[inline(always)]
 pub(super) fn aligning(
     m: &Model,
     pt: &Point,
+    z: &Zeta,
     fy0: &PureLateral,
     fy_prime: Lanes,
     kxk: Lanes,
@@ -471,9 +642,9 @@ pub(super) fn aligning(
         * (1.0 - p.PPZ1 * dpi)
         * p.LTR; // (4.E42)
     let dt = if forms.book_dt {
-        dt0 * pt.vx.sgn() * (1.0 + p.QDZ3 * gs.abs() + p.QDZ4 * gs * gs) // (4.E42), (4.E43)
+        dt0 * pt.vx.sgn() * (1.0 + p.QDZ3 * gs.abs() + p.QDZ4 * gs * gs) * z.z5 // (4.E42), (4.E43)
     } else {
-        dt0 * (1.0 + p.QDZ3 * pt.gamma + p.QDZ4 * pt.gamma * pt.gamma) // docs/mf-tyre-forms.md#dt-camber
+        dt0 * (1.0 + p.QDZ3 * pt.gamma + p.QDZ4 * pt.gamma * pt.gamma) * z.z5 // docs/mf-tyre-forms.md#dt-camber
     };
     let bt_load = p.QBZ1 + p.QBZ2 * dfz + p.QBZ3 * dfz * dfz;
     let bt = if forms.book_bt {
@@ -489,7 +660,8 @@ pub(super) fn aligning(
     if m.opts.limits {
         et = et.min(1.0); // (4.E44)
     }
-    let br = p.QBZ9 * p.LKY / pt.lmuy_star + p.QBZ10 * fy0.by * fy0.cy; // (4.E45)
+    let br = (p.QBZ9 * p.LKY / pt.lmuy_star + p.QBZ10 * fy0.by * fy0.cy) * z.z6; // (4.E45)
+    let cr = z.z7; // (4.E46)
     let dr_cos = if forms.dr_cos_prime {
         pt.cos_prime_alpha
     } else {
@@ -497,16 +669,17 @@ pub(super) fn aligning(
     }; // docs/mf-tyre-forms.md#dr-cos
     let dr = pt.fz_floor
         * p.UNLOADED_RADIUS
-        * ((p.QDZ6 + p.QDZ7 * dfz) * p.LRES
+        * ((p.QDZ6 + p.QDZ7 * dfz) * p.LRES * z.z2
             + ((p.QDZ8 + p.QDZ9 * dfz) * (1.0 + p.PPZ2 * dpi)
                 + (p.QDZ10 + p.QDZ11 * dfz) * pt.gamma_shift.abs())
                 * pt.gamma_shift
-                * p.LKZC)
+                * p.LKZC
+                * z.z0)
         * pt.lmuy_star
         * pt.vx.sgn()
         * dr_cos
-        + 1.0
-        - 1.0; // (4.E47) with zeta_8 = 1, docs/errata.md#eq-4e47
+        + z.z8
+        - 1.0; // (4.E47), zeta_8 - 1 outside the product (docs/errata.md#eq-4e47)
 
     let ratio = kxk / kya_prime;
     let kappa_term = ratio * ratio * pt.kappa * pt.kappa;
@@ -529,8 +702,13 @@ pub(super) fn aligning(
             * (p.SSZ1 + p.SSZ2 * (fy / p.FNOMIN) + (p.SSZ3 + p.SSZ4 * dfz) * pt.gamma)
             * p.LS
     };
-    // (4.E75) with C_r = zeta_7 = 1, docs/mf-tyre-forms.md#mzr-cos
-    let shape = cos_atan(br * alpha_r_eq);
+    // (4.E75), docs/mf-tyre-forms.md#mzr-cos; cos(arctan x) = 1/sqrt(1 + x^2) where C_r = zeta_7 = 1
+    let unit = cr.eq(1.0);
+    let shape = if unit.all() {
+        cos_atan(br * alpha_r_eq)
+    } else {
+        unit.select(cos_atan(br * alpha_r_eq), cos(cr * atan(br * alpha_r_eq)))
+    };
     let mzr = if forms.mzr_cos_prime {
         dr * shape * pt.cos_prime_alpha * pt.ws
     } else {

@@ -1,7 +1,7 @@
 //! The chunk loop of the batch kernel over one implementation of the lanes (`super::simd`, docs/simd.md#design):
 //! one source, compiled into each backend module of `mf::lanes`.
 
-use super::equations::{self, Inputs};
+use super::equations::{self, Inputs, Zeta};
 use super::simd::{Lanes, Mask};
 use crate::mf::evaluate::{Model, Needs};
 use crate::mf::lanes::{Job, Store};
@@ -108,13 +108,18 @@ fn chunk(m: &Model, x: &Inputs, need: &Needs) -> OutputLanes<Lanes> {
     } else {
         (nan, nan)
     };
+    let mut z = if m.opts.turn_slip && (need.long || need.lat) {
+        equations::spin(m, &pt, omega)
+    } else {
+        Zeta::none()
+    };
     let long = if need.long {
-        equations::longitudinal_pure(m, &pt)
+        equations::longitudinal_pure(m, &pt, &z)
     } else {
         equations::PureLongitudinal::NAN
     };
     let lat = if need.lat {
-        equations::lateral_pure(m, &pt, false)
+        equations::lateral_pure(m, &pt, false, &z)
     } else {
         equations::PureLateral::NAN
     };
@@ -125,26 +130,40 @@ fn chunk(m: &Model, x: &Inputs, need: &Needs) -> OutputLanes<Lanes> {
     };
     let (gyk, fy) = if need.fy {
         let gyk = equations::g_y_kappa(m, &pt, pt.gamma_s);
-        (gyk, gyk * lat.fy0 + equations::s_vy_kappa(m, &pt, lat.muy)) // (4.E58)
+        (
+            gyk,
+            gyk * lat.fy0 + equations::s_vy_kappa(m, &pt, lat.muy, &z),
+        ) // (4.E58)
     } else {
         (nan, nan)
     };
     let torque = if need.torque {
-        // F_y0 at gamma* = 0: F_y0 itself where every lane is upright (docs/mf-tyre-forms.md#fy-prime)
-        let flat = if equations::upright(&pt).all() {
+        // F_y0 at gamma* = 0 with the spin factors kept: F_y0 itself where every lane is upright
+        // (docs/mf-tyre-forms.md#fy-prime)
+        let upright = equations::upright(&pt).all();
+        let flat = if upright {
             lat
         } else {
-            equations::lateral_pure(m, &pt, true)
+            equations::lateral_pure(m, &pt, true, &z)
         };
         let fy_prime = if m.forms.mz_52 {
-            // MF 5.2: F_y less its kappa-induced part, with mu_y at zero camber (docs/outputs.md#mf52)
-            fy - equations::s_vy_kappa(m, &pt, flat.muy)
+            // MF 5.2: F_y less its kappa-induced part, with mu_y at zero camber and no spin (docs/outputs.md#mf52)
+            fy - equations::s_vy_kappa(m, &pt, flat.muy, &Zeta::none())
         } else if m.forms.book_fy_prime {
-            equations::g_y_kappa(m, &pt, Lanes::splat(0.0)) * flat.fy0 // (4.E74)
+            // (4.E74): G_y_kappa and F_y0 with gamma = phi_t = 0, where every zeta is 1
+            let flat = if upright && !m.opts.turn_slip {
+                lat
+            } else {
+                equations::lateral_pure(m, &pt, true, &Zeta::none())
+            };
+            equations::g_y_kappa(m, &pt, Lanes::splat(0.0)) * flat.fy0
         } else {
             gyk * flat.fy0 // docs/mf-tyre-forms.md#fy-prime
         };
-        equations::aligning(m, &pt, &lat, fy_prime, long.kxk, fx, fy)
+        if m.opts.turn_slip {
+            equations::spin_moment(m, &pt, &mut z, lat.muy, gyk);
+        }
+        equations::aligning(m, &pt, &z, &lat, fy_prime, long.kxk, fx, fy)
     } else {
         equations::Aligning::NAN
     };

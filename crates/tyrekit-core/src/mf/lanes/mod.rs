@@ -1,8 +1,8 @@
 //! The batch kernel (docs/simd.md): [`W`] operating points at a time through the equations of `equations`, the
 //! scalar model over lanes, in the order of `Model::evaluate`.
 //!
-//! [`covers`] says which options it evaluates (docs/simd.md#coverage); the batch entries take the scalar path
-//! for the others. The entries [`evaluate_rows`] (every output, a row per point) and [`evaluate_columns`] (the
+//! It evaluates every formulation and option set; [`runs_here`] says whether the CPU runs it (docs/simd.md#coverage),
+//! and the batch entries take the scalar path where it does not. The entries [`evaluate_rows`] (every output, a row per point) and [`evaluate_columns`] (the
 //! outputs asked for, a column each, working out only what they need) pick the widest vector extension of the
 //! CPU once per call (docs/simd.md#dispatch). The chunk loop (`kernel.rs`) and the
 //! equations (`equations.rs`) are one source compiled in three backend modules, one for each implementation of
@@ -21,15 +21,10 @@ mod avx2;
 mod avx512;
 mod portable;
 
-/// Whether the kernel evaluates `m` here: every formulation and option set but turn slip (docs/simd.md#coverage),
-/// where the CPU fuses multiply-adds in hardware (docs/simd.md#fma).
-pub(crate) fn covers(m: &Model) -> bool {
-    fma_in_hardware() && !m.opts.turn_slip
-}
-
-/// Whether `f64::mul_add` is an instruction here rather than libm's exact software form (docs/simd.md#fma):
-/// detected on x86-64, part of the architecture on AArch64, the compile-time target features elsewhere.
-fn fma_in_hardware() -> bool {
+/// Whether the kernel runs here (docs/simd.md#coverage): where `f64::mul_add` is an instruction rather than libm's
+/// exact software form (docs/simd.md#fma), detected on x86-64, part of the architecture on AArch64, the
+/// compile-time target features elsewhere. It then evaluates every formulation and option set.
+pub(crate) fn runs_here() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
         is_x86_feature_detected!("fma")
@@ -41,7 +36,7 @@ fn fma_in_hardware() -> bool {
 }
 
 /// Evaluate points `start .. start + out.len()` of `inputs` into `out`, one row of every output per point;
-/// `m` must be [`covers`]ed and `inputs` at least `start + out.len()` long.
+/// the kernel must [`runs_here`] and `inputs` at least `start + out.len()` long.
 pub(crate) fn evaluate_rows(
     m: &Model,
     inputs: &BatchInput,
@@ -67,7 +62,7 @@ pub(crate) fn evaluate_rows(
 
 /// Evaluate outputs `columns` (positions in [`super::OUTPUT_NAMES`]) of points `start .. start + n` of
 /// `inputs` into `parts`, one slice of n values per column, working out what `need` asks for and no more
-/// (docs/outputs.md#selection); `m` must be [`covers`]ed, `need` cover `columns`, and `inputs` be at least
+/// (docs/outputs.md#selection); the kernel must [`runs_here`], `need` cover `columns`, and `inputs` be at least
 /// `start + n` long.
 pub(crate) fn evaluate_columns(
     m: &Model,

@@ -1,11 +1,11 @@
 //! The kernel against the scalar reference path (`Model::evaluate`): random operating points, with zero,
 //! negative and huge loads, standstill, backward and low speeds, huge slips and points that are no operating
-//! points, for every option set the kernel covers, on the two property files of the reference tests.
+//! points, for every option set (turn slip included), on the property files of the reference tests and real ones.
 
 use super::super::evaluate::Needs;
 use super::super::variant::{CamberInput, Formulation, PlyConicity, SlipAngleInput, Variant};
 use super::super::{BatchInput, Input, Model, Options, Outputs, N_OUTPUTS, OUTPUT_NAMES};
-use super::{covers, evaluate_columns, evaluate_rows, Job};
+use super::{evaluate_columns, evaluate_rows, Job};
 use crate::params::Params;
 use crate::simd::W;
 use crate::test_rng::Rng;
@@ -13,9 +13,11 @@ use crate::tir::parse_tir;
 
 /// Relative tolerance of every kernel output against the scalar path (docs/simd.md#agreement).
 const REL: f64 = 1e-13;
+/// The same with turn slip, where the printed (4.84) and (4.E27) round S_Hy to the ulp of 1 (docs/simd.md#agreement).
+const REL_SPIN: f64 = 1e-12;
 /// The same where the polynomials in df_z and dp_i are extrapolated far beyond the file's ranges, without limit
-/// checks (docs/simd.md#agreement).
-const REL_FAR: f64 = 1e-9;
+/// checks, or the slip angle is next to pi/2 as a tangent (docs/simd.md#agreement).
+const REL_FAR: f64 = 1e-8;
 
 /// The property files of the MFeval reference tests.
 fn files() -> Vec<(&'static str, Params)> {
@@ -39,28 +41,30 @@ fn files() -> Vec<(&'static str, Params)> {
     .collect()
 }
 
-/// Every option set the kernel covers: both variants, both input forms, limits on and off, every ply-steer and
-/// conicity form (MF 6.1, no turn slip).
-fn covered_options() -> Vec<Options> {
+/// Every option set of a formulation: both variants, both input forms, limits on and off, turn slip on and off,
+/// every ply-steer and conicity form (MF 6.1).
+fn every_option_set() -> Vec<Options> {
     let mut all = Vec::new();
     for variant in [Variant::MfTyre, Variant::Book] {
         for slip_angle in [SlipAngleInput::Angle, SlipAngleInput::Tangent] {
             for camber in [CamberInput::Angle, CamberInput::Sine] {
                 for limits in [true, false] {
-                    for ply_conicity in [
-                        PlyConicity::AsFitted,
-                        PlyConicity::Effective,
-                        PlyConicity::EffectiveMirrored,
-                    ] {
-                        all.push(Options {
-                            variant,
-                            slip_angle,
-                            camber,
-                            limits,
-                            turn_slip: false,
-                            formulation: Formulation::Mf61,
-                            ply_conicity,
-                        });
+                    for turn_slip in [false, true] {
+                        for ply_conicity in [
+                            PlyConicity::AsFitted,
+                            PlyConicity::Effective,
+                            PlyConicity::EffectiveMirrored,
+                        ] {
+                            all.push(Options {
+                                variant,
+                                slip_angle,
+                                camber,
+                                limits,
+                                turn_slip,
+                                formulation: Formulation::Mf61,
+                                ply_conicity,
+                            });
+                        }
                     }
                 }
             }
@@ -192,12 +196,17 @@ fn agreement_cases() -> Vec<(&'static str, Params, Formulation)> {
 }
 
 #[test]
-fn kernel_matches_the_scalar_path_for_every_covered_option() {
+fn kernel_matches_the_scalar_path_for_every_option_set() {
     let mut rng = Rng(0x2545_f491_4f6c_dd1d);
     let n = 403; // not a multiple of the lane count: the last chunk is padded
-    let mut worst = [(0.0f64, String::new()), (0.0f64, String::new())];
+                 // the largest deviation found near, with turn slip and far
+    let mut worst = [
+        (0.0f64, String::new()),
+        (0.0f64, String::new()),
+        (0.0f64, String::new()),
+    ];
     for (file, params, formulation) in agreement_cases() {
-        for opts in covered_options() {
+        for opts in every_option_set() {
             let opts = Options {
                 formulation,
                 ..opts
@@ -207,10 +216,6 @@ fn kernel_matches_the_scalar_path_for_every_covered_option() {
             for given_omega in [false, true] {
                 let c = points(&params, n, &mut rng);
                 let inputs = batch(&c, given_omega);
-                assert!(
-                    covers(&model) || !super::fma_in_hardware(),
-                    "{file}, {opts:?}"
-                );
                 let mut out = vec![[0.0; N_OUTPUTS]; n];
                 evaluate_rows(&model, &inputs, 0, &mut out);
                 for (i, row) in out.iter().enumerate() {
@@ -237,19 +242,28 @@ fn kernel_matches_the_scalar_path_for_every_covered_option() {
                     };
                     let steep =
                         opts.slip_angle == SlipAngleInput::Tangent && alpha.tan().abs() > 1e3;
-                    // The MF 6.2 vertical model takes rho_z = R_Omega - R_l from the root R_l: one ulp of R_l is
-                    // ulp(R_l)/rho_z of rho_z and C_z, beyond 1e-13 where R_l exceeds 1e2 rho_z (a small load, or a
-                    // wheel speed of 1e4 rad/s growing R_Omega to metres).
+                    let bound = if far || steep {
+                        2
+                    } else {
+                        usize::from(opts.turn_slip)
+                    };
+                    // The MF 6.2 vertical model takes rho_z = R_Omega - R_l from the root R_l, so one ulp of R_l is
+                    // ulp(R_l)/rho_z of rho_z and C_z = F_z/rho_z: these two are compared relative to R_l where it
+                    // is the larger (a small load, or a wheel speed of 1e4 rad/s growing R_Omega to metres).
                     let (rl, rho) = (
                         reference[Outputs::index_of("rl").expect("an output")],
                         reference[Outputs::index_of("rho").expect("an output")],
                     );
-                    let cancelling = formulation != Formulation::Mf61 && rl > 1e2 * rho.abs();
-                    let far = far || steep || cancelling;
+                    let complement = (rho / rl).min(1.0);
                     for (j, (&k, &s)) in row.iter().zip(&reference).enumerate() {
                         let name = OUTPUT_NAMES[j];
-                        let err = deviation(k, s, 1e-2 * scale(name, &params, input.fz));
-                        let w = &mut worst[usize::from(far)];
+                        let mut err = deviation(k, s, 1e-2 * scale(name, &params, input.fz));
+                        let vertical_62 =
+                            formulation != Formulation::Mf61 && matches!(name, "rho" | "cz");
+                        if vertical_62 && err.is_finite() && rho > 0.0 {
+                            err *= complement;
+                        }
+                        let w = &mut worst[bound];
                         if err > w.0 {
                             *w = (
                                 err,
@@ -263,9 +277,10 @@ fn kernel_matches_the_scalar_path_for_every_covered_option() {
             }
         }
     }
-    let [(near, at_near), (far, at_far)] = worst;
-    assert!(near <= REL, "{near:e} at {at_near}");
-    assert!(far <= REL_FAR, "{far:e} at {at_far}");
+    for ((err, at), bound) in worst.iter().zip([REL, REL_SPIN, REL_FAR]) {
+        eprintln!("largest deviation {err:e} (bound {bound:e}) at {at}");
+        assert!(*err <= bound, "{err:e} at {at}");
+    }
 }
 
 /// Every output of points `0 .. n` of `inputs` through `entry` (one of the kernel's compiled forms of the chunk
@@ -308,7 +323,16 @@ fn every_dispatch_path_gives_the_same_bits() {
     let mut rng = Rng(0x0123_4567_89ab_cdef);
     let n = 203;
     for (_, params, formulation) in agreement_cases() {
-        for opts in [Options::default(), Options::book()] {
+        let spinning = |opts: Options| Options {
+            turn_slip: true,
+            ..opts
+        };
+        for opts in [
+            Options::default(),
+            Options::book(),
+            spinning(Options::default()),
+            spinning(Options::book()),
+        ] {
             let opts = Options {
                 formulation,
                 ..opts
@@ -366,7 +390,7 @@ fn a_selection_gives_the_bits_of_every_output() {
         &["mzr", "cz", "kxk", "muy"],
     ];
     for (_, params, formulation) in agreement_cases() {
-        for opts in covered_options() {
+        for opts in every_option_set() {
             let opts = Options {
                 formulation,
                 ..opts
