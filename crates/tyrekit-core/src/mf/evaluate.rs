@@ -447,7 +447,7 @@ pub struct BatchInput<'a> {
 /// Evaluate every point of `inputs` into the rows of `out` (one row of [`N_OUTPUTS`] per point, in
 /// [`super::OUTPUT_NAMES`] order). No allocation per point. The points go through the batch kernel, eight at a
 /// time, where the CPU runs it (docs/simd.md#coverage): the answers are
-/// [`Model::evaluate`]'s to 1e-13, with turn slip 1e-12 (docs/simd.md#agreement).
+/// [`Model::evaluate`]'s to 1e-13 (docs/simd.md#agreement, which says where and why that is relaxed).
 pub fn evaluate_batch(
     model: &Model,
     inputs: &BatchInput,

@@ -1198,7 +1198,7 @@ fn the_ply_conicity_option_builds_the_effective_model() {
 }
 
 /// Every combination of the options: variant, input forms, limits, turn slip, formulation, ply-steer and conicity.
-fn every_combination() -> Vec<Options> {
+pub(super) fn every_combination() -> Vec<Options> {
     let mut all = Vec::new();
     for variant in [Variant::MfTyre, Variant::Book] {
         for slip_angle in [SlipAngleInput::Angle, SlipAngleInput::Tangent] {

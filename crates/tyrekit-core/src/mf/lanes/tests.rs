@@ -3,7 +3,8 @@
 //! points, for every option set (turn slip included), on the property files of the reference tests and real ones.
 
 use super::super::evaluate::Needs;
-use super::super::variant::{CamberInput, Formulation, PlyConicity, SlipAngleInput, Variant};
+use super::super::tests::every_combination;
+use super::super::variant::{Formulation, SlipAngleInput};
 use super::super::{BatchInput, Input, Model, Options, Outputs, N_OUTPUTS, OUTPUT_NAMES};
 use super::{evaluate_columns, evaluate_rows, Job};
 use crate::params::Params;
@@ -13,11 +14,12 @@ use crate::tir::parse_tir;
 
 /// Relative tolerance of every kernel output against the scalar path (docs/simd.md#agreement).
 const REL: f64 = 1e-13;
-/// The same with turn slip, where the printed (4.84) and (4.E27) round S_Hy to the ulp of 1 (docs/simd.md#agreement).
-const REL_SPIN: f64 = 1e-12;
 /// The same where the polynomials in df_z and dp_i are extrapolated far beyond the file's ranges, without limit
 /// checks, or the slip angle is next to pi/2 as a tangent (docs/simd.md#agreement).
-const REL_FAR: f64 = 1e-8;
+const REL_FAR: f64 = 1e-9;
+/// The far cases with turn slip, where C_r = zeta_7 next to 1 or the arccosine next to +-1 is ill-conditioned
+/// (docs/simd.md#agreement).
+const REL_FAR_SPIN: f64 = 1e-6;
 
 /// The property files of the MFeval reference tests.
 fn files() -> Vec<(&'static str, Params)> {
@@ -44,33 +46,10 @@ fn files() -> Vec<(&'static str, Params)> {
 /// Every option set of a formulation: both variants, both input forms, limits on and off, turn slip on and off,
 /// every ply-steer and conicity form (MF 6.1).
 fn every_option_set() -> Vec<Options> {
-    let mut all = Vec::new();
-    for variant in [Variant::MfTyre, Variant::Book] {
-        for slip_angle in [SlipAngleInput::Angle, SlipAngleInput::Tangent] {
-            for camber in [CamberInput::Angle, CamberInput::Sine] {
-                for limits in [true, false] {
-                    for turn_slip in [false, true] {
-                        for ply_conicity in [
-                            PlyConicity::AsFitted,
-                            PlyConicity::Effective,
-                            PlyConicity::EffectiveMirrored,
-                        ] {
-                            all.push(Options {
-                                variant,
-                                slip_angle,
-                                camber,
-                                limits,
-                                turn_slip,
-                                formulation: Formulation::Mf61,
-                                ply_conicity,
-                            });
-                        }
-                    }
-                }
-            }
-        }
-    }
-    all
+    every_combination()
+        .into_iter()
+        .filter(|opts| opts.formulation == Formulation::Mf61)
+        .collect()
 }
 
 /// `n` operating points of every kind, as columns (fz, kappa, alpha, gamma, phit, vx, p, omega).
@@ -137,14 +116,17 @@ fn batch<'a>(c: &'a [Vec<f64>; 8], omega: bool) -> BatchInput<'a> {
     }
 }
 
-/// The physical scale of output `name` at a point of load `fz` [N] on a tyre of `p`: the absolute floor of the
-/// comparison is a hundredth of it (so that a force near zero is compared to 1e-15 of the load).
-fn scale(name: &str, p: &Params, fz: f64) -> f64 {
+/// The physical scale of output `name` at a point of load `fz` [N] on a tyre of `p`, whose carcass stiffnesses
+/// there are `cx`, `cy` [N/m]: the absolute floor of the comparison is a hundredth of it (so that a force near zero
+/// is compared to 1e-15 of the load). A relaxation length K/C takes the scale of K over C where that is the larger.
+fn scale(name: &str, p: &Params, fz: f64, cx: f64, cy: f64) -> f64 {
     let load = fz.abs().max(p.FNOMIN);
     match name {
         "fx" | "fy" | "fz" => load,
         "mx" | "my" | "mz" | "mzr" => load * p.UNLOADED_RADIUS,
-        "re" | "rho" | "two_a" | "t" | "rl" | "two_b" | "sigmax" | "sigmay" => p.UNLOADED_RADIUS,
+        "sigmax" => p.UNLOADED_RADIUS.max(10.0 * load / cx.abs()),
+        "sigmay" => p.UNLOADED_RADIUS.max(10.0 * load / cy.abs()),
+        "re" | "rho" | "two_a" | "t" | "rl" | "two_b" => p.UNLOADED_RADIUS,
         "p" => p.NOMPRES,
         "omega" => p.LONGVL / p.UNLOADED_RADIUS,
         "cx" | "cy" | "cz" => p.VERTICAL_STIFFNESS,
@@ -153,13 +135,14 @@ fn scale(name: &str, p: &Params, fz: f64) -> f64 {
     }
 }
 
-/// |kernel - scalar| / (|scalar| + floor), 0 when both are the same NaN or infinity, infinite when only one is.
-fn deviation(k: f64, s: f64, floor: f64) -> f64 {
+/// (|kernel - scalar| - noise) / (|scalar| + floor), at least 0; 0 when both are the same NaN or infinity,
+/// infinite when only one is.
+fn deviation(k: f64, s: f64, noise: f64, floor: f64) -> f64 {
     if !k.is_finite() || !s.is_finite() {
         let same = k.is_nan() && s.is_nan() || k == s;
         return if same { 0.0 } else { f64::INFINITY };
     }
-    (k - s).abs() / (s.abs() + floor)
+    ((k - s).abs() - noise).max(0.0) / (s.abs() + floor)
 }
 
 /// The parameter sets of the agreement test, each with its formulation: the two reference files as MF 6.1 and as
@@ -198,13 +181,10 @@ fn agreement_cases() -> Vec<(&'static str, Params, Formulation)> {
 #[test]
 fn kernel_matches_the_scalar_path_for_every_option_set() {
     let mut rng = Rng(0x2545_f491_4f6c_dd1d);
-    let n = 403; // not a multiple of the lane count: the last chunk is padded
-                 // the largest deviation found near, with turn slip and far
-    let mut worst = [
-        (0.0f64, String::new()),
-        (0.0f64, String::new()),
-        (0.0f64, String::new()),
-    ];
+    // not a multiple of the lane count: the last chunk is padded
+    let n = 403;
+    // the largest deviation found near, far, and far with turn slip
+    let mut worst: [(f64, String); 3] = Default::default();
     for (file, params, formulation) in agreement_cases() {
         for opts in every_option_set() {
             let opts = Options {
@@ -242,10 +222,10 @@ fn kernel_matches_the_scalar_path_for_every_option_set() {
                     };
                     let steep =
                         opts.slip_angle == SlipAngleInput::Tangent && alpha.tan().abs() > 1e3;
-                    let bound = if far || steep {
-                        2
-                    } else {
-                        usize::from(opts.turn_slip)
+                    let bound = match (far || steep, opts.turn_slip) {
+                        (false, _) => 0,
+                        (true, false) => 1,
+                        (true, true) => 2,
                     };
                     // The MF 6.2 vertical model takes rho_z = R_Omega - R_l from the root R_l, so one ulp of R_l is
                     // ulp(R_l)/rho_z of rho_z and C_z = F_z/rho_z: these two are compared relative to R_l where it
@@ -255,9 +235,19 @@ fn kernel_matches_the_scalar_path_for_every_option_set() {
                         reference[Outputs::index_of("rho").expect("an output")],
                     );
                     let complement = (rho / rl).min(1.0);
+                    // The printed (4.84) and (4.E27) add S_Hy's parts to 1 in zeta_4 and take the 1 away again, so
+                    // S_Hy carries a rounding to the ulp of 1 on either path, which F_y takes times K_y_alpha.
+                    let at = |name| reference[Outputs::index_of(name).expect("an output")];
+                    let (kya, cx, cy) = (at("kya"), at("cx"), at("cy"));
                     for (j, (&k, &s)) in row.iter().zip(&reference).enumerate() {
                         let name = OUTPUT_NAMES[j];
-                        let mut err = deviation(k, s, 1e-2 * scale(name, &params, input.fz));
+                        let noise = if name == "fy" {
+                            4.0 * f64::EPSILON * kya.abs()
+                        } else {
+                            0.0
+                        };
+                        let floor = 1e-2 * scale(name, &params, input.fz, cx, cy);
+                        let mut err = deviation(k, s, noise, floor);
                         let vertical_62 =
                             formulation != Formulation::Mf61 && matches!(name, "rho" | "cz");
                         if vertical_62 && err.is_finite() && rho > 0.0 {
@@ -277,7 +267,7 @@ fn kernel_matches_the_scalar_path_for_every_option_set() {
             }
         }
     }
-    for ((err, at), bound) in worst.iter().zip([REL, REL_SPIN, REL_FAR]) {
+    for ((err, at), bound) in worst.iter().zip([REL, REL_FAR, REL_FAR_SPIN]) {
         eprintln!("largest deviation {err:e} (bound {bound:e}) at {at}");
         assert!(*err <= bound, "{err:e} at {at}");
     }
