@@ -97,6 +97,23 @@ fn values(outputs: OutputLanes<Lanes>, valid: Option<Mask>) -> [[f64; W]; N_OUTP
     values
 }
 
+/// F_y0 at gamma* = 0 with the factors `z`: `lat` (F_y0 at the actual camber, with `z`) where that is the same,
+/// every lane `upright`, else worked out.
+#[inline(always)]
+fn flat_lateral(
+    m: &Model,
+    pt: &equations::Point,
+    lat: &equations::PureLateral,
+    upright: bool,
+    z: &Zeta,
+) -> equations::PureLateral {
+    if upright {
+        *lat
+    } else {
+        equations::lateral_pure(m, pt, true, z)
+    }
+}
+
 /// `Model::work_out` of one chunk of operating points, a lane per point: what `need` asks for, the rest NaN.
 #[inline(always)]
 fn chunk(m: &Model, x: &Inputs, need: &Needs) -> OutputLanes<Lanes> {
@@ -138,27 +155,20 @@ fn chunk(m: &Model, x: &Inputs, need: &Needs) -> OutputLanes<Lanes> {
         (nan, nan)
     };
     let torque = if need.torque {
-        // F_y0 at gamma* = 0 with the spin factors kept: F_y0 itself where every lane is upright
-        // (docs/mf-tyre-forms.md#fy-prime)
         let upright = equations::upright(&pt).all();
-        let flat = if upright {
-            lat
-        } else {
-            equations::lateral_pure(m, &pt, true, &z)
-        };
         let fy_prime = if m.forms.mz_52 {
-            // MF 5.2: F_y less its kappa-induced part, with mu_y at zero camber and no spin (docs/outputs.md#mf52)
+            // MF 5.2: F_y less its kappa-induced part, that part with mu_y at zero camber and no spin
+            // (docs/outputs.md#mf52)
+            let flat = flat_lateral(m, &pt, &lat, upright, &z);
             fy - equations::s_vy_kappa(m, &pt, flat.muy, &Zeta::none())
         } else if m.forms.book_fy_prime {
             // (4.E74): G_y_kappa and F_y0 with gamma = phi_t = 0, where every zeta is 1
-            let flat = if upright && !m.opts.turn_slip {
-                lat
-            } else {
-                equations::lateral_pure(m, &pt, true, &Zeta::none())
-            };
+            let flat = flat_lateral(m, &pt, &lat, upright && !m.opts.turn_slip, &Zeta::none());
             equations::g_y_kappa(m, &pt, Lanes::splat(0.0)) * flat.fy0
         } else {
-            gyk * flat.fy0 // docs/mf-tyre-forms.md#fy-prime
+            // G_y_kappa at the actual camber, F_y0 at gamma* = 0 with the spin factors kept
+            // (docs/mf-tyre-forms.md#fy-prime)
+            gyk * flat_lateral(m, &pt, &lat, upright, &z).fy0
         };
         if m.opts.turn_slip {
             equations::spin_moment(m, &pt, &mut z, lat.muy, gyk);

@@ -1,10 +1,11 @@
 //! The batch kernel (docs/simd.md): [`W`] operating points at a time through the equations of `equations`, the
 //! scalar model over lanes, in the order of `Model::evaluate`.
 //!
-//! It evaluates every formulation and option set; [`runs_here`] says whether the CPU runs it (docs/simd.md#coverage),
-//! and the batch entries take the scalar path where it does not. The entries [`evaluate_rows`] (every output, a row per point) and [`evaluate_columns`] (the
-//! outputs asked for, a column each, working out only what they need) pick the widest vector extension of the
-//! CPU once per call (docs/simd.md#dispatch). The chunk loop (`kernel.rs`) and the
+//! It evaluates every formulation and option set; [`runs_here`] says whether the CPU runs it
+//! (docs/simd.md#coverage), and the batch entries take the scalar path where it does not. The entries
+//! [`evaluate_rows`] (every output, a row per point) and [`evaluate_columns`] (the outputs asked for, a column
+//! each, working out only what they need) pick the widest vector extension of the CPU once per call
+//! (docs/simd.md#dispatch). The chunk loop (`kernel.rs`) and the
 //! equations (`equations.rs`) are one source compiled in three backend modules, one for each implementation of
 //! the lanes in `crate::simd`.
 
@@ -36,7 +37,7 @@ pub(crate) fn runs_here() -> bool {
 }
 
 /// Evaluate points `start .. start + out.len()` of `inputs` into `out`, one row of every output per point;
-/// the kernel must [`runs_here`] and `inputs` at least `start + out.len()` long.
+/// [`runs_here`] must hold and `inputs` be at least `start + out.len()` long.
 pub(crate) fn evaluate_rows(
     m: &Model,
     inputs: &BatchInput,
@@ -62,7 +63,7 @@ pub(crate) fn evaluate_rows(
 
 /// Evaluate outputs `columns` (positions in [`super::OUTPUT_NAMES`]) of points `start .. start + n` of
 /// `inputs` into `parts`, one slice of n values per column, working out what `need` asks for and no more
-/// (docs/outputs.md#selection); the kernel must [`runs_here`], `need` cover `columns`, and `inputs` be at least
+/// (docs/outputs.md#selection); [`runs_here`] must hold, `need` cover `columns`, and `inputs` be at least
 /// `start + n` long.
 pub(crate) fn evaluate_columns(
     m: &Model,
