@@ -13,8 +13,26 @@
     clippy::duplicate_mod,
     reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
 )]
+#[path = "bundle.rs"]
+pub mod bundle;
+#[allow(
+    clippy::duplicate_mod,
+    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
+)]
 #[path = "math.rs"]
 pub mod math;
+#[allow(
+    clippy::duplicate_mod,
+    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
+)]
+#[path = "pairs.rs"]
+pub mod pairs;
+#[allow(
+    clippy::duplicate_mod,
+    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
+)]
+#[path = "quads.rs"]
+pub mod quads;
 #[cfg(test)]
 #[allow(
     clippy::duplicate_mod,

@@ -232,13 +232,13 @@ fn trig(x: Lanes, y: Lanes, exact: impl Fn(f64) -> f64) -> Lanes {
     if x.abs().lt(TRIG_MAX).all() {
         return y;
     }
-    let mut y = y.to_array();
-    for (out, v) in y.iter_mut().zip(x.to_array()) {
+    x.zip(y, |v, reduced| {
         if v.abs() >= TRIG_MAX || v.is_nan() {
-            *out = exact(v);
+            exact(v)
+        } else {
+            reduced
         }
-    }
-    Lanes::from_array(y)
+    })
 }
 
 /// sin of every lane.

@@ -6,6 +6,7 @@
 //! (docs/errata.md#zeta-off), where a product with them is exact.
 
 use super::simd::math::{acos, atan, cbrt, cos, exp, pow, sin, tan};
+use super::simd::{bundle, pairs, quads};
 use super::simd::{Lanes, Mask};
 use crate::mf::contact_patch::length_coefficients_52;
 use crate::mf::evaluate::Model;
@@ -63,6 +64,43 @@ fn sine(b: Lanes, c: f64, d: Lanes, e: Lanes, x: Lanes) -> Lanes {
     d * sin(c * atan(bx - e * (bx - atan(bx)))) // (4.49)
 }
 
+/// The arguments of a [`sine`] form: B, C, D, E and x.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Sine {
+    b: Lanes,
+    c: f64,
+    d: Lanes,
+    e: Lanes,
+    x: Lanes,
+}
+
+impl Sine {
+    /// The form's value, [`sine`].
+    #[inline(always)]
+    pub fn value(&self) -> Lanes {
+        sine(self.b, self.c, self.d, self.e, self.x)
+    }
+}
+
+/// The values of four [`Sine`] forms, as one bundle (docs/simd.md#bundles): each member's bits are those of
+/// [`Sine::value`].
+#[inline(always)]
+pub(super) fn sines(s: [&Sine; 4]) -> [Lanes; 4] {
+    let b = bundle::Lanes([s[0].b, s[1].b, s[2].b, s[3].b]);
+    let c = bundle::Lanes([
+        Lanes::splat(s[0].c),
+        Lanes::splat(s[1].c),
+        Lanes::splat(s[2].c),
+        Lanes::splat(s[3].c),
+    ]);
+    let d = bundle::Lanes([s[0].d, s[1].d, s[2].d, s[3].d]);
+    let e = bundle::Lanes([s[0].e, s[1].e, s[2].e, s[3].e]);
+    let x = bundle::Lanes([s[0].x, s[1].x, s[2].x, s[3].x]);
+    let bx = b * x;
+    (d * quads::math::sin(c * quads::math::atan(bx - e * (bx - quads::math::atan(bx))))).0
+    // (4.49)
+}
+
 /// cos[C arctan{Bx - E(Bx - arctan Bx)}], the cosine form of `curve::cosine` with D = 1 (4.58).
 #[inline(always)]
 fn cosine_shape(b: Lanes, c: f64, e: Lanes, x: Lanes) -> Lanes {
@@ -76,10 +114,37 @@ fn cos_atan(x: Lanes) -> Lanes {
     1.0 / (1.0 + x * x).sqrt()
 }
 
+/// The arguments of a weighting function of `curve::weighting`: B, C, E, the shift S_H and the slip x.
+#[derive(Clone, Copy)]
+pub(super) struct Weighting {
+    b: Lanes,
+    c: f64,
+    e: Lanes,
+    sh: Lanes,
+    x: Lanes,
+}
+
 /// The weighting function of `curve::weighting` (4.64), (4.66), (4.67).
 #[inline(always)]
-fn weighting(b: Lanes, c: f64, e: Lanes, sh: Lanes, x: Lanes) -> Lanes {
-    cosine_shape(b, c, e, x + sh) / cosine_shape(b, c, e, sh) // (4.64), (4.66), (4.67)
+pub(super) fn weighting(w: &Weighting) -> Lanes {
+    cosine_shape(w.b, w.c, w.e, w.x + w.sh) / cosine_shape(w.b, w.c, w.e, w.sh) // (4.64), (4.66), (4.67)
+}
+
+/// [`weighting`] of `u` and of `v`, their four cosine forms as one bundle (docs/simd.md#bundles).
+#[inline(always)]
+pub(super) fn weightings(u: &Weighting, v: &Weighting) -> (Lanes, Lanes) {
+    let b = bundle::Lanes([u.b, u.b, v.b, v.b]);
+    let c = bundle::Lanes([
+        Lanes::splat(u.c),
+        Lanes::splat(u.c),
+        Lanes::splat(v.c),
+        Lanes::splat(v.c),
+    ]);
+    let e = bundle::Lanes([u.e, u.e, v.e, v.e]);
+    let x = bundle::Lanes([u.x + u.sh, u.sh, v.x + v.sh, v.sh]);
+    let bx = b * x;
+    let y = quads::math::cos(c * quads::math::atan(bx - e * (bx - quads::math::atan(bx)))).0; // (4.58)
+    (y[0] / y[1], y[2] / y[3]) // (4.64), (4.66), (4.67)
 }
 
 /// `inputs::prepare` (docs/inputs-and-limits.md#order), (4.E1)-(4.E8).
@@ -405,9 +470,18 @@ impl PureLongitudinal {
     };
 }
 
-/// `longitudinal::pure`, (4.E9)-(4.E18).
+/// F_x0 of `longitudinal::pure` up to its sine form: the form (4.E10)-(4.E16), (4.E9), and what the rest takes.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct LongitudinalCurve {
+    pub curve: Sine,
+    svx: Lanes,
+    mux: Lanes,
+    kxk: Lanes,
+}
+
+/// `longitudinal::pure` up to its sine form, (4.E10)-(4.E18).
 #[inline(always)]
-pub(super) fn longitudinal_pure(m: &Model, pt: &Point, z: &Zeta) -> PureLongitudinal {
+pub(super) fn longitudinal_curve(m: &Model, pt: &Point, z: &Zeta) -> LongitudinalCurve {
     let p = &m.p;
     let (fz, dfz, dpi) = (pt.fz, pt.dfz, pt.dpi);
     let cx = p.PCX1 * p.LCX; // (4.E11)
@@ -433,16 +507,42 @@ pub(super) fn longitudinal_pure(m: &Model, pt: &Point, z: &Zeta) -> PureLongitud
     if m.opts.limits {
         ex = ex.min(1.0); // (4.E14), docs/mf-tyre-forms.md#agree
     }
-    let mut fx0 = sine(bx, cx, dx, ex, kappa_x) + svx; // (4.E9)
+    LongitudinalCurve {
+        curve: Sine {
+            b: bx,
+            c: cx,
+            d: dx,
+            e: ex,
+            x: kappa_x,
+        },
+        svx,
+        mux,
+        kxk,
+    }
+}
+
+/// `longitudinal::pure` from its curve `c` and the value `sine` of its sine form, (4.E9).
+#[inline(always)]
+pub(super) fn longitudinal_pure(
+    m: &Model,
+    pt: &Point,
+    c: &LongitudinalCurve,
+    sine: Lanes,
+) -> PureLongitudinal {
+    let mut fx0 = sine + c.svx; // (4.E9)
     if !m.forms.book_reverse {
         fx0 = pt.vx.lt(0.0).select(-fx0, fx0); // docs/mf-tyre-forms.md#reverse
     }
-    PureLongitudinal { fx0, mux, kxk }
+    PureLongitudinal {
+        fx0,
+        mux: c.mux,
+        kxk: c.kxk,
+    }
 }
 
 /// `longitudinal::g_x_alpha`, (4.E51)-(4.E57).
 #[inline(always)]
-pub(super) fn g_x_alpha(m: &Model, pt: &Point) -> Lanes {
+pub(super) fn g_x_alpha(m: &Model, pt: &Point) -> Weighting {
     let p = &m.p;
     let c = p.RCX1; // (4.E55)
     let mut e = p.REX1 + p.REX2 * pt.dfz; // (4.E56)
@@ -451,7 +551,13 @@ pub(super) fn g_x_alpha(m: &Model, pt: &Point) -> Lanes {
     }
     let shxa = Lanes::splat(p.RHX1); // (4.E57)
     let b = (p.RBX1 + p.RBX3 * pt.gamma_s * pt.gamma_s) * cos_atan(p.RBX2 * pt.kappa) * p.LXAL; // (4.E54)
-    weighting(b, c, e, shxa, pt.alpha_s) // (4.E51)-(4.E53)
+    Weighting {
+        b,
+        c,
+        e,
+        sh: shxa,
+        x: pt.alpha_s,
+    } // (4.E51)-(4.E53)
 }
 
 /// `lateral::PureLateral` over lanes.
@@ -479,19 +585,60 @@ impl PureLateral {
     };
 }
 
-/// `lateral::cornering_stiffness` with the turn-slip reduction `zeta3` (4.79), (4.E25).
+/// The argument of the arctangent in `lateral::cornering_stiffness` at camber `gamma_s` (4.E25).
 #[inline(always)]
-fn cornering_stiffness(m: &Model, pt: &Point, gamma_s: Lanes, zeta3: Lanes) -> Lanes {
+fn cornering_load(m: &Model, pt: &Point, gamma_s: Lanes) -> Lanes {
     let p = &m.p;
-    let (fz0a, dpi) = (pt.fz0_adapted, pt.dpi);
+    (pt.fz / pt.fz0_adapted) / ((p.PKY2 + p.PKY5 * gamma_s * gamma_s) * (1.0 + p.PPY2 * pt.dpi))
+    // (4.E25)
+}
+
+/// `lateral::cornering_stiffness` with the turn-slip reduction `zeta3` (4.79), (4.E25), from the value `sine` of
+/// its sin(p_Ky4 arctan(...)).
+#[inline(always)]
+fn cornering_stiffness_of(
+    m: &Model,
+    pt: &Point,
+    gamma_s: Lanes,
+    zeta3: Lanes,
+    sine: Lanes,
+) -> Lanes {
+    let p = &m.p;
     p.PKY1
-        * fz0a
-        * (1.0 + p.PPY1 * dpi)
+        * pt.fz0_adapted
+        * (1.0 + p.PPY1 * pt.dpi)
         * (1.0 - p.PKY3 * gamma_s.abs())
-        * sin(p.PKY4
-            * atan((pt.fz / fz0a) / ((p.PKY2 + p.PKY5 * gamma_s * gamma_s) * (1.0 + p.PPY2 * dpi))))
+        * sine
         * zeta3
         * p.LKY // (4.E25)
+}
+
+/// `lateral::cornering_stiffness` with the turn-slip reduction `zeta3` (4.79), (4.E25).
+#[inline(always)]
+pub(super) fn cornering_stiffness(m: &Model, pt: &Point, gamma_s: Lanes, zeta3: Lanes) -> Lanes {
+    let sine = sin(m.p.PKY4 * atan(cornering_load(m, pt, gamma_s))); // (4.E25)
+    cornering_stiffness_of(m, pt, gamma_s, zeta3, sine)
+}
+
+/// [`cornering_stiffness`] at the actual camber with `zeta3` and at gamma* = 0 with `zeta3_flat`, their sines of
+/// arctangents as one bundle (docs/simd.md#bundles).
+#[inline(always)]
+pub(super) fn cornering_stiffnesses(
+    m: &Model,
+    pt: &Point,
+    zeta3: Lanes,
+    zeta3_flat: Lanes,
+) -> (Lanes, Lanes) {
+    let zero = Lanes::splat(0.0);
+    let load = bundle::Lanes([
+        cornering_load(m, pt, pt.gamma_s),
+        cornering_load(m, pt, zero),
+    ]);
+    let [sine, sine_flat] = pairs::math::sin(m.p.PKY4 * pairs::math::atan(load)).0; // (4.E25)
+    (
+        cornering_stiffness_of(m, pt, pt.gamma_s, zeta3, sine),
+        cornering_stiffness_of(m, pt, zero, zeta3_flat, sine_flat),
+    )
 }
 
 /// `lateral::camber_stiffness`, (4.E30), or MF 5.2's from p_Hy3, p_Vy3, p_Vy4 (docs/outputs.md#mf52).
@@ -508,10 +655,24 @@ fn camber_stiffness(m: &Model, pt: &Point) -> Lanes {
     pt.fz * (p.PKY6 + p.PKY7 * pt.dfz) * (1.0 + p.PPY5 * pt.dpi) * p.LKYC // (4.E30)
 }
 
-/// `lateral::pure`, (4.E19)-(4.E30) (MF 5.2's S_Hy with `shift_52`), at the actual camber or with gamma* = 0
-/// (`flat`).
+/// F_y0 of `lateral::pure` up to its sine form: the form (4.E20)-(4.E26), (4.E19), and what the rest takes.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct LateralCurve {
+    pub curve: Sine,
+    /// F_y0 less its sine form: S_Vy, and the other fields of [`PureLateral`].
+    rest: PureLateral,
+}
+
+/// `lateral::pure` up to its sine form, (4.E20)-(4.E30) (MF 5.2's S_Hy with `shift_52`), at the actual camber or
+/// with gamma* = 0 (`flat`), with the cornering stiffness `kya` there ([`cornering_stiffness`]).
 #[inline(always)]
-pub(super) fn lateral_pure(m: &Model, pt: &Point, flat: bool, z: &Zeta) -> PureLateral {
+pub(super) fn lateral_curve(
+    m: &Model,
+    pt: &Point,
+    flat: bool,
+    z: &Zeta,
+    kya: Lanes,
+) -> LateralCurve {
     let p = &m.p;
     let (fz, dfz, dpi) = (pt.fz, pt.dfz, pt.dpi);
     let (gamma_s, gamma_shift) = if flat {
@@ -520,7 +681,6 @@ pub(super) fn lateral_pure(m: &Model, pt: &Point, flat: bool, z: &Zeta) -> PureL
         (pt.gamma_s, pt.gamma_shift)
     };
     let g2 = gamma_s * gamma_s;
-    let kya = cornering_stiffness(m, pt, gamma_s, z.z3);
     let svyg = fz * (p.PVY3 + p.PVY4 * dfz) * gamma_shift * p.LKYC * pt.lmuy_prime * z.z2; // (4.E28), (4.119)
     let kya_prime = kya + EPS * kya.sgn_plus(); // (4.E39)
     let zeta4 = 1.0 + z.s_hy_phi - (1.0 - z.z0) * svyg / kya_prime; // (4.84)
@@ -551,25 +711,39 @@ pub(super) fn lateral_pure(m: &Model, pt: &Point, flat: bool, z: &Zeta) -> PureL
         ey = ey.min(1.0); // (4.E24)
     }
     let by = kya / (cy * dy + EPS * dy.sgn_plus()); // (4.E26)
-    let mut fy0 = sine(by, cy, dy, ey, alpha_y) + svy; // (4.E19)
+    LateralCurve {
+        curve: Sine {
+            b: by,
+            c: cy,
+            d: dy,
+            e: ey,
+            x: alpha_y,
+        },
+        rest: PureLateral {
+            fy0: svy,
+            muy: fz.eq(0.0).select(0.0, muy), // docs/inputs-and-limits.md#zero-load
+            kya,
+            by,
+            cy,
+            shy,
+            svy,
+        },
+    }
+}
+
+/// `lateral::pure` from its curve `c` and the value `sine` of its sine form, (4.E19).
+#[inline(always)]
+pub(super) fn lateral_pure(m: &Model, pt: &Point, c: &LateralCurve, sine: Lanes) -> PureLateral {
+    let mut fy0 = sine + c.rest.svy; // (4.E19)
     if m.opts.slip_angle == SlipAngleInput::Tangent && !m.forms.book_reverse {
         fy0 = pt.vx.lt(0.0).select(-fy0, fy0); // docs/mf-tyre-forms.md#reverse
     }
-    let muy = fz.eq(0.0).select(0.0, muy); // docs/inputs-and-limits.md#zero-load
-    PureLateral {
-        fy0,
-        muy,
-        kya,
-        by,
-        cy,
-        shy,
-        svy,
-    }
+    PureLateral { fy0, ..c.rest }
 }
 
 /// `lateral::g_y_kappa`, (4.E59)-(4.E65).
 #[inline(always)]
-pub(super) fn g_y_kappa(m: &Model, pt: &Point, gamma_s: Lanes) -> Lanes {
+pub(super) fn g_y_kappa(m: &Model, pt: &Point, gamma_s: Lanes) -> Weighting {
     let p = &m.p;
     let c = p.RCY1; // (4.E63)
     let mut e = p.REY1 + p.REY2 * pt.dfz; // (4.E64)
@@ -579,19 +753,38 @@ pub(super) fn g_y_kappa(m: &Model, pt: &Point, gamma_s: Lanes) -> Lanes {
     let shyk = p.RHY1 + p.RHY2 * pt.dfz; // (4.E65)
     let b =
         (p.RBY1 + p.RBY4 * gamma_s * gamma_s) * cos_atan(p.RBY2 * (pt.alpha_s - p.RBY3)) * p.LYKA; // (4.E62)
-    weighting(b, c, e, shyk, pt.kappa) // (4.E59)-(4.E61)
+    Weighting {
+        b,
+        c,
+        e,
+        sh: shyk,
+        x: pt.kappa,
+    } // (4.E59)-(4.E61)
 }
 
-/// `lateral::s_vy_kappa`, (4.E66), (4.E67).
+/// sin(r_Vy5 arctan(r_Vy6 kappa)) of (4.E66) as a [`Sine`] form: B = r_Vy6, C = r_Vy5, D = 1 and E = 0, whose
+/// products and differences with 1 and 0 are exact.
 #[inline(always)]
-pub(super) fn s_vy_kappa(m: &Model, pt: &Point, muy: Lanes, z: &Zeta) -> Lanes {
+pub(super) fn s_vy_kappa_curve(m: &Model, pt: &Point) -> Sine {
+    Sine {
+        b: Lanes::splat(m.p.RVY6),
+        c: m.p.RVY5,
+        d: Lanes::splat(1.0),
+        e: Lanes::splat(0.0),
+        x: pt.kappa,
+    }
+}
+
+/// `lateral::s_vy_kappa`, (4.E66), (4.E67), with `sine` the value of [`s_vy_kappa_curve`].
+#[inline(always)]
+pub(super) fn s_vy_kappa(m: &Model, pt: &Point, muy: Lanes, z: &Zeta, sine: Lanes) -> Lanes {
     let p = &m.p;
     let dvyk = muy
         * pt.fz
         * (p.RVY1 + p.RVY2 * pt.dfz + p.RVY3 * pt.gamma_s)
         * cos_atan(p.RVY4 * pt.alpha_s)
         * z.z2; // (4.E67)
-    dvyk * sin(p.RVY5 * atan(p.RVY6 * pt.kappa)) * p.LVYKA * pt.ws // (4.E66), docs/errata.md#eq-4e66
+    dvyk * sine * p.LVYKA * pt.ws // (4.E66), docs/errata.md#eq-4e66
 }
 
 /// `aligning::Aligning` over lanes.
@@ -690,7 +883,7 @@ pub(super) fn aligning(
         )
     } else {
         // docs/mf-tyre-forms.md#alpha-eq
-        (alpha_eq(alpha_t, kappa_term), alpha_eq(alpha_r, kappa_term))
+        alpha_eqs(alpha_t, alpha_r, kappa_term)
     };
     let s = if forms.book_s {
         p.UNLOADED_RADIUS
@@ -720,12 +913,15 @@ pub(super) fn aligning(
     Aligning { mz, t, mzr }
 }
 
-/// MF-Tyre's equivalent slip angle arctan(sqrt(tan^2 a + (K_x/K_y)^2 kappa^2)) sgn a (Besselink et al. 2010
-/// A54-A55, docs/mf-tyre-forms.md#alpha-eq).
+/// MF-Tyre's equivalent slip angles arctan(sqrt(tan^2 a + (K_x/K_y)^2 kappa^2)) sgn a (Besselink et al. 2010
+/// A54-A55, docs/mf-tyre-forms.md#alpha-eq) of a = `alpha_t` and a = `alpha_r`, as one bundle
+/// (docs/simd.md#bundles).
 #[inline(always)]
-fn alpha_eq(a: Lanes, kappa_term: Lanes) -> Lanes {
-    let ta = tan(a);
-    atan((ta * ta + kappa_term).sqrt()) * a.sgn()
+fn alpha_eqs(alpha_t: Lanes, alpha_r: Lanes, kappa_term: Lanes) -> (Lanes, Lanes) {
+    let ta = pairs::math::tan(bundle::Lanes([alpha_t, alpha_r]));
+    let k = bundle::Lanes([kappa_term, kappa_term]);
+    let [t, r] = pairs::math::atan((ta * ta + k).sqrt()).0;
+    (t * alpha_t.sgn(), r * alpha_r.sgn())
 }
 
 /// `overturning::mx`, (4.E69), docs/mf-tyre-forms.md#mx.
@@ -743,9 +939,11 @@ pub(super) fn mx(m: &Model, pt: &Point, fy: Lanes) -> Lanes {
     let fz_n = fz / p.FNOMIN;
     let fy_n = fy / p.FNOMIN;
     let q6 = p.QSX6 * fz_n;
+    // the arctangents as one bundle (docs/simd.md#bundles)
+    let [load_angle, force_angle] = pairs::math::atan(bundle::Lanes([q6 * q6, p.QSX9 * fy_n])).0;
     let mut bracket = p.QSX1 * p.LVMX - p.QSX2 * g * (1.0 + p.PPMX1 * pt.dpi)
         + p.QSX3 * fy_n
-        + p.QSX4 * cos(p.QSX5 * atan(q6 * q6)) * sin(p.QSX7 * g + p.QSX8 * atan(p.QSX9 * fy_n))
+        + p.QSX4 * cos(p.QSX5 * load_angle) * sin(p.QSX7 * g + p.QSX8 * force_angle)
         + p.QSX10 * atan(p.QSX11 * fz_n) * g; // (4.E69)
     if book {
         return p.UNLOADED_RADIUS * fz * bracket * p.LMX; // (4.E69)

@@ -97,21 +97,35 @@ fn values(outputs: OutputLanes<Lanes>, valid: Option<Mask>) -> [[f64; W]; N_OUTP
     values
 }
 
-/// F_y0 at gamma* = 0 with the factors `z`: `lat` (F_y0 at the actual camber, with `z`) where that is the same,
-/// every lane `upright`, else worked out.
+/// The values of the sine forms `forms`, NaN where there is none: those of two or more as one bundle
+/// (docs/simd.md#bundles), the missing members standing in for by a present one.
 #[inline(always)]
-fn flat_lateral(
-    m: &Model,
-    pt: &equations::Point,
-    lat: &equations::PureLateral,
-    upright: bool,
-    z: &Zeta,
-) -> equations::PureLateral {
-    if upright {
-        *lat
+fn sine_values(forms: [Option<&equations::Sine>; 4]) -> [Lanes; 4] {
+    let mut out = [Lanes::NAN; 4];
+    let mut present = forms.iter().flatten();
+    let (Some(&first), more) = (present.next(), present.next().is_some()) else {
+        return out;
+    };
+    if more {
+        let values = equations::sines([
+            forms[0].unwrap_or(first),
+            forms[1].unwrap_or(first),
+            forms[2].unwrap_or(first),
+            forms[3].unwrap_or(first),
+        ]);
+        for ((o, form), value) in out.iter_mut().zip(forms).zip(values) {
+            if form.is_some() {
+                *o = value;
+            }
+        }
     } else {
-        equations::lateral_pure(m, pt, true, z)
+        for (o, form) in out.iter_mut().zip(forms) {
+            if let Some(form) = form {
+                *o = form.value();
+            }
+        }
     }
+    out
 }
 
 /// `Model::work_out` of one chunk of operating points, a lane per point: what `need` asks for, the rest NaN.
@@ -130,45 +144,101 @@ fn chunk(m: &Model, x: &Inputs, need: &Needs) -> OutputLanes<Lanes> {
     } else {
         Zeta::none()
     };
-    let long = if need.long {
-        equations::longitudinal_pure(m, &pt, &z)
+    let long_curve = if need.long {
+        Some(equations::longitudinal_curve(m, &pt, &z))
     } else {
-        equations::PureLongitudinal::NAN
+        None
     };
-    let lat = if need.lat {
-        equations::lateral_pure(m, &pt, false, &z)
+    // F_y0 at gamma* = 0 for M_z, where it is not F_y0: with every zeta 1 in the book's F'_y (4.E74), with the spin
+    // factors kept in MF-Tyre's (docs/mf-tyre-forms.md#fy-prime), for mu_y alone in MF 5.2's (docs/outputs.md#mf52)
+    let flat_zeta = if m.forms.book_fy_prime && !m.forms.mz_52 {
+        Zeta::none()
     } else {
-        equations::PureLateral::NAN
+        z
+    };
+    let upright = equations::upright(&pt).all();
+    let same = upright && !(m.forms.book_fy_prime && !m.forms.mz_52 && m.opts.turn_slip);
+    let flat_needed = need.torque && !same;
+    let (kya, kya_flat) = if flat_needed {
+        equations::cornering_stiffnesses(m, &pt, z.z3, flat_zeta.z3)
+    } else if need.lat {
+        (
+            equations::cornering_stiffness(m, &pt, pt.gamma_s, z.z3),
+            nan,
+        )
+    } else {
+        (nan, nan)
+    };
+    let lat_curve = if need.lat {
+        Some(equations::lateral_curve(m, &pt, false, &z, kya))
+    } else {
+        None
+    };
+    let flat_curve = if flat_needed {
+        Some(equations::lateral_curve(m, &pt, true, &flat_zeta, kya_flat))
+    } else {
+        None
+    };
+    let kappa_curve = if need.fy {
+        Some(equations::s_vy_kappa_curve(m, &pt))
+    } else {
+        None
+    };
+    let [long_sine, lat_sine, flat_sine, kappa_sine] = sine_values([
+        long_curve.as_ref().map(|c| &c.curve),
+        lat_curve.as_ref().map(|c| &c.curve),
+        flat_curve.as_ref().map(|c| &c.curve),
+        kappa_curve.as_ref(),
+    ]);
+    let long = match &long_curve {
+        Some(c) => equations::longitudinal_pure(m, &pt, c, long_sine),
+        None => equations::PureLongitudinal::NAN,
+    };
+    let lat = match &lat_curve {
+        Some(c) => equations::lateral_pure(m, &pt, c, lat_sine),
+        None => equations::PureLateral::NAN,
+    };
+    let flat = match &flat_curve {
+        Some(c) => equations::lateral_pure(m, &pt, c, flat_sine),
+        None => lat,
+    };
+    let (gxa, gyk) = match (need.fx, need.fy) {
+        (true, true) => equations::weightings(
+            &equations::g_x_alpha(m, &pt),
+            &equations::g_y_kappa(m, &pt, pt.gamma_s),
+        ),
+        (true, false) => (equations::weighting(&equations::g_x_alpha(m, &pt)), nan),
+        (false, true) => (
+            nan,
+            equations::weighting(&equations::g_y_kappa(m, &pt, pt.gamma_s)),
+        ),
+        (false, false) => (nan, nan),
     };
     let fx = if need.fx {
-        equations::g_x_alpha(m, &pt) * long.fx0 // (4.E50)
+        gxa * long.fx0 // (4.E50)
     } else {
         nan
     };
     let (gyk, fy) = if need.fy {
-        let gyk = equations::g_y_kappa(m, &pt, pt.gamma_s);
         (
             gyk,
-            gyk * lat.fy0 + equations::s_vy_kappa(m, &pt, lat.muy, &z),
+            gyk * lat.fy0 + equations::s_vy_kappa(m, &pt, lat.muy, &z, kappa_sine),
         ) // (4.E58)
     } else {
         (nan, nan)
     };
     let torque = if need.torque {
-        let upright = equations::upright(&pt).all();
         let fy_prime = if m.forms.mz_52 {
             // MF 5.2: F_y less its kappa-induced part, that part with mu_y at zero camber and no spin
             // (docs/outputs.md#mf52)
-            let flat = flat_lateral(m, &pt, &lat, upright, &z);
-            fy - equations::s_vy_kappa(m, &pt, flat.muy, &Zeta::none())
+            fy - equations::s_vy_kappa(m, &pt, flat.muy, &Zeta::none(), kappa_sine)
         } else if m.forms.book_fy_prime {
             // (4.E74): G_y_kappa and F_y0 with gamma = phi_t = 0, where every zeta is 1
-            let flat = flat_lateral(m, &pt, &lat, upright && !m.opts.turn_slip, &Zeta::none());
-            equations::g_y_kappa(m, &pt, Lanes::splat(0.0)) * flat.fy0
+            equations::weighting(&equations::g_y_kappa(m, &pt, Lanes::splat(0.0))) * flat.fy0
         } else {
             // G_y_kappa at the actual camber, F_y0 at gamma* = 0 with the spin factors kept
             // (docs/mf-tyre-forms.md#fy-prime)
-            gyk * flat_lateral(m, &pt, &lat, upright, &z).fy0
+            gyk * flat.fy0
         };
         if m.opts.turn_slip {
             equations::spin_moment(m, &pt, &mut z, lat.muy, gyk);
