@@ -331,10 +331,11 @@ pub fn ln(x: Lanes) -> Lanes {
 
 /// Every lane to the power `y`, with the special cases of libm's pow: x^0 = 1 = 1^y, a negative x to an integer
 /// power takes the sign of the power's parity, to any other power NaN; otherwise e^(y ln|x|). What depends on
-/// `y` alone is decided once for all lanes, so that every lane takes the same lane operations.
+/// `y` alone is decided once for all lanes, so that every lane takes the same lane operations; so is x = 1 in every
+/// lane (a pressure at its nominal value, say), which needs no e^(y ln|x|).
 #[inline(always)]
 pub fn pow(x: Lanes, y: f64) -> Lanes {
-    if y == 0.0 {
+    if y == 0.0 || x.eq(1.0).all() {
         return Lanes::splat(1.0);
     }
     let integer = y == y.trunc();

@@ -16,7 +16,7 @@ use crate::simd::W;
     reason = "`Option::map` would take a closure of lanes, its intrinsics calls (docs/simd.md#design)"
 )]
 #[inline(always)]
-pub(in crate::mf::lanes) fn chunks(job: &Job, mut store: impl Store) {
+pub(in crate::mf::lanes) fn chunks(job: &Job, store: &mut Store) {
     let &Job {
         m,
         inputs,
@@ -48,11 +48,11 @@ pub(in crate::mf::lanes) fn chunks(job: &Job, mut store: impl Store) {
         if let Some(w) = omega {
             valid = valid.and(w.is_finite());
         }
-        if valid.all() {
-            store(from, &values(chunk(m, &x, need), None));
+        // A point that is no operating point is all NaN (docs/model.md#evaluation-order); it is evaluated at the
+        // nominal state instead, so that it changes nothing for the other lanes.
+        let (x, valid) = if valid.all() {
+            (x, None)
         } else {
-            // A point that is no operating point is all NaN (docs/model.md#evaluation-order); it is evaluated
-            // at the nominal state instead, so that it changes nothing for the other lanes.
             let p = &m.p;
             let nominal = Inputs {
                 fz: valid.select(x.fz, p.FNOMIN),
@@ -67,8 +67,9 @@ pub(in crate::mf::lanes) fn chunks(job: &Job, mut store: impl Store) {
                     None => None,
                 },
             };
-            store(from, &values(chunk(m, &nominal, need), Some(valid)));
-        }
+            (nominal, Some(valid))
+        };
+        store(from, &values(chunk(m, &x, need), valid));
     }
 }
 
@@ -159,7 +160,9 @@ fn chunk(m: &Model, x: &Inputs, need: &Needs) -> OutputLanes<Lanes> {
     let upright = equations::upright(&pt).all();
     let same = upright && !(m.forms.book_fy_prime && !m.forms.mz_52 && m.opts.turn_slip);
     let flat_needed = need.torque && !same;
-    let (kya, kya_flat) = if flat_needed {
+    // MF 5.2 takes only mu_y of the flat curve, which needs neither K_y_alpha nor the sine form
+    let flat_sine_needed = flat_needed && !m.forms.mz_52;
+    let (kya, kya_flat) = if flat_sine_needed {
         equations::cornering_stiffnesses(m, &pt, z.z3, flat_zeta.z3)
     } else if need.lat {
         (
@@ -187,7 +190,10 @@ fn chunk(m: &Model, x: &Inputs, need: &Needs) -> OutputLanes<Lanes> {
     let [long_sine, lat_sine, flat_sine, kappa_sine] = sine_values([
         long_curve.as_ref().map(|c| &c.curve),
         lat_curve.as_ref().map(|c| &c.curve),
-        flat_curve.as_ref().map(|c| &c.curve),
+        flat_curve
+            .as_ref()
+            .filter(|_| flat_sine_needed)
+            .map(|c| &c.curve),
         kappa_curve.as_ref(),
     ]);
     let long = match &long_curve {
@@ -219,13 +225,10 @@ fn chunk(m: &Model, x: &Inputs, need: &Needs) -> OutputLanes<Lanes> {
     } else {
         nan
     };
-    let (gyk, fy) = if need.fy {
-        (
-            gyk,
-            gyk * lat.fy0 + equations::s_vy_kappa(m, &pt, lat.muy, &z, kappa_sine),
-        ) // (4.E58)
+    let fy = if need.fy {
+        gyk * lat.fy0 + equations::s_vy_kappa(m, &pt, lat.muy, &z, kappa_sine) // (4.E58)
     } else {
-        (nan, nan)
+        nan
     };
     let torque = if need.torque {
         let fy_prime = if m.forms.mz_52 {

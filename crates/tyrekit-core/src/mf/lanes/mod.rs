@@ -52,7 +52,7 @@ pub(crate) fn evaluate_rows(
         start,
         n: out.len(),
     };
-    run(&job, |from, chunk| {
+    run(&job, &mut |from, chunk| {
         for (i, row) in out[from..].iter_mut().take(W).enumerate() {
             for (value, output) in row.iter_mut().zip(chunk) {
                 *value = output[i];
@@ -81,7 +81,7 @@ pub(crate) fn evaluate_columns(
         start,
         n,
     };
-    run(&job, |from, chunk| {
+    run(&job, &mut |from, chunk| {
         for (part, &c) in parts.iter_mut().zip(columns) {
             // A whole chunk as one fixed-size copy (a variable-length one is a call of memcpy).
             match part[from..].first_chunk_mut::<W>() {
@@ -106,13 +106,12 @@ struct Job<'a> {
 }
 
 /// Where a chunk's outputs go: called with the position of the chunk's first point (counted from the job's
-/// start) and [`W`] values, a lane each, per output, in [`super::OUTPUT_NAMES`] order.
-trait Store: FnMut(usize, &[[f64; W]; N_OUTPUTS]) {}
-
-impl<F: FnMut(usize, &[[f64; W]; N_OUTPUTS])> Store for F {}
+/// start) and [`W`] values, a lane each, per output, in [`super::OUTPUT_NAMES`] order. A trait object, so that
+/// each backend's chunk loop is compiled once whatever the store (docs/simd.md#design).
+type Store<'a> = dyn FnMut(usize, &[[f64; W]; N_OUTPUTS]) + 'a;
 
 /// The chunk loop compiled for the widest vector extension of the CPU (docs/simd.md#dispatch).
-fn run(job: &Job, store: impl Store) {
+fn run(job: &Job, store: &mut Store) {
     #[cfg(target_arch = "x86_64")]
     {
         if crate::simd::avx512::available() {
@@ -130,13 +129,13 @@ fn run(job: &Job, store: impl Store) {
 /// The chunk loop over AVX-512 registers, compiled for AVX-512 (docs/simd.md#dispatch).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512dq")]
-fn chunks_avx512(job: &Job, store: impl Store) {
+fn chunks_avx512(job: &Job, store: &mut Store) {
     avx512::chunks(job, store);
 }
 
 /// The chunk loop over AVX2 registers, compiled for AVX2 and FMA (docs/simd.md#dispatch).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn chunks_avx2(job: &Job, store: impl Store) {
+fn chunks_avx2(job: &Job, store: &mut Store) {
     avx2::chunks(job, store);
 }
