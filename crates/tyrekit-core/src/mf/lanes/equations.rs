@@ -5,8 +5,9 @@
 //! (`Forms`, `Options`) stay branches. The turn-slip factors zeta are lanes too, every one 1 without turn slip
 //! (docs/errata.md#zeta-off), where a product with them is exact.
 
-use super::simd::math::{acos, atan, cbrt, cos, exp, pow, sin, tan};
-use super::simd::{bundle, pairs, quads};
+use super::simd::math::{self, acos, atan, cbrt, cos, exp, pow, sin, tan};
+use super::simd::quads::math as quads_math;
+use super::simd::{bundle, pairs};
 use super::simd::{Lanes, Mask};
 use crate::mf::contact_patch::length_coefficients_52;
 use crate::mf::evaluate::Model;
@@ -57,11 +58,20 @@ pub(super) struct Point {
     pub lmuy_prime: Lanes,
 }
 
+/// `$trig`[C arctan{Bx - E(Bx - arctan Bx)}] with the functions of the vector math module `$math`, over its lanes
+/// or bundles: the one source of the sine form (4.49) without D and the cosine form (4.58), alone and bundled
+/// (docs/simd.md#bundles).
+macro_rules! magic_formula {
+    ($math:ident::$trig:ident, $b:expr, $c:expr, $e:expr, $x:expr) => {{
+        let bx = $b * $x;
+        $math::$trig($c * $math::atan(bx - $e * (bx - $math::atan(bx)))) // (4.49), (4.58)
+    }};
+}
+
 /// The sine form D sin[C arctan{Bx - E(Bx - arctan Bx)}] of `curve::sine` (4.49).
 #[inline(always)]
 fn sine(b: Lanes, c: f64, d: Lanes, e: Lanes, x: Lanes) -> Lanes {
-    let bx = b * x;
-    d * sin(c * atan(bx - e * (bx - atan(bx)))) // (4.49)
+    d * magic_formula!(math::sin, b, c, e, x) // (4.49)
 }
 
 /// The arguments of a [`sine`] form: B, C, D, E and x.
@@ -96,16 +106,13 @@ pub(super) fn sines(s: [&Sine; 4]) -> [Lanes; 4] {
     let d = bundle::Lanes([s[0].d, s[1].d, s[2].d, s[3].d]);
     let e = bundle::Lanes([s[0].e, s[1].e, s[2].e, s[3].e]);
     let x = bundle::Lanes([s[0].x, s[1].x, s[2].x, s[3].x]);
-    let bx = b * x;
-    (d * quads::math::sin(c * quads::math::atan(bx - e * (bx - quads::math::atan(bx))))).0
-    // (4.49)
+    (d * magic_formula!(quads_math::sin, b, c, e, x)).0 // (4.49)
 }
 
 /// cos[C arctan{Bx - E(Bx - arctan Bx)}], the cosine form of `curve::cosine` with D = 1 (4.58).
 #[inline(always)]
 fn cosine_shape(b: Lanes, c: f64, e: Lanes, x: Lanes) -> Lanes {
-    let bx = b * x;
-    cos(c * atan(bx - e * (bx - atan(bx)))) // (4.58)
+    magic_formula!(math::cos, b, c, e, x) // (4.58)
 }
 
 /// cos(arctan x) = 1/sqrt(1 + x^2), `curve::cos_atan`.
@@ -142,8 +149,7 @@ pub(super) fn weightings(u: &Weighting, v: &Weighting) -> (Lanes, Lanes) {
     ]);
     let e = bundle::Lanes([u.e, u.e, v.e, v.e]);
     let x = bundle::Lanes([u.x + u.sh, u.sh, v.x + v.sh, v.sh]);
-    let bx = b * x;
-    let y = quads::math::cos(c * quads::math::atan(bx - e * (bx - quads::math::atan(bx)))).0; // (4.58)
+    let y = magic_formula!(quads_math::cos, b, c, e, x).0; // (4.58)
     (y[0] / y[1], y[2] / y[3]) // (4.64), (4.66), (4.67)
 }
 
