@@ -6,7 +6,7 @@ use super::super::evaluate::Needs;
 use super::super::tests::every_combination;
 use super::super::variant::{Formulation, SlipAngleInput};
 use super::super::{BatchInput, Input, Model, Options, Outputs, N_OUTPUTS, OUTPUT_NAMES};
-use super::{evaluate_columns, evaluate_rows, Job};
+use super::{evaluate_columns, evaluate_rows, Job, Store};
 use crate::params::Params;
 use crate::simd::W;
 use crate::test_rng::Rng;
@@ -276,7 +276,7 @@ fn kernel_matches_the_scalar_path_for_every_option_set() {
 /// Every output of points `0 .. n` of `inputs` through `entry` (one of the kernel's compiled forms of the chunk
 /// loop), a row per point.
 fn rows_through(
-    entry: impl Fn(&Job, &mut dyn FnMut(usize, &[[f64; W]; N_OUTPUTS])),
+    entry: impl Fn(&Job, &mut Store),
     model: &Model,
     inputs: &BatchInput,
     n: usize,
