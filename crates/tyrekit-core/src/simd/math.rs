@@ -16,7 +16,7 @@
 
 use super::Lanes;
 use crate::simd::MAGIC;
-use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, FRAC_PI_4, LOG2_E};
+use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, FRAC_PI_4, FRAC_PI_8, LOG2_E};
 
 /// Largest |x| that sin, cos and tan reduce themselves (docs/simd.md#accuracy).
 pub const TRIG_MAX: f64 = 1048576.0;
@@ -79,45 +79,70 @@ fn round_int(x: Lanes) -> (Lanes, Lanes) {
     (t - MAGIC, t)
 }
 
-/// g(z) = (arctan(sqrt z)/sqrt z - 1)/z on 0 <= z <= tan^2(pi/8), highest power first: the interpolating
-/// polynomial at 12 Chebyshev nodes, worked out in 60-digit arithmetic (docs/simd.md#atan-polynomial); it is
-/// within 1.2e-18 of g, far below the rounding of the f64 evaluation.
-const ATAN_G: [f64; 12] = [
-    0.016285756855221028,
-    -0.034570561981427744,
-    0.04551593220626549,
-    -0.05230454270650244,
-    0.05878928997834775,
-    -0.06666424885738255,
-    0.07692296375032143,
-    -0.09090908753500877,
-    0.11111111105155447,
-    -0.14285714285659828,
-    0.19999999999999804,
+/// g(z) = (arctan(sqrt z)/sqrt z - 1)/z on 0 <= z <= tan^2(pi/16), highest power first: the interpolating
+/// polynomial at 8 Chebyshev nodes, worked out in 60-digit arithmetic (docs/simd.md#atan-polynomial); it is
+/// within the f64 rounding of its constant term (-1/3) of g, and z times that is below 1e-18.
+const ATAN_G: [f64; 8] = [
+    0.051157459679804666,
+    -0.06618732486766643,
+    0.07690724472468714,
+    -0.0909087995193466,
+    0.11111110818998077,
+    -0.1428571428427355,
+    0.1999999999999729,
     -0.3333333333333333,
 ];
-/// tan(3 pi/8) and tan(pi/8).
-const T3P8: f64 = 2.41421356237309504880;
-const TP8: f64 = 0.41421356237309504880;
-/// pi/2 - FRAC_PI_2: the bits of pi/2 beyond the f64.
-const MOREBITS: f64 = 6.123233995736765886130E-17;
+/// tan((2k - 1) pi/16), k = 1 .. 4: the bounds of the intervals of |x| reduced about tan(k pi/8).
+const ATAN_BOUNDS: [f64; 4] = [
+    0.198912367379658,
+    0.6681786379192989,
+    1.496605762665489,
+    5.027339492125848,
+];
+/// tan(pi/8) and tan(3 pi/8) rounded to f64, and the arctangents of those rounded values in two parts (the
+/// first the nearest f64, the second the rest; the first of arctan(tan(pi/8)) is pi/8 rounded).
+const TAN_PI_8: f64 = 0.41421356237309503;
+const TAN_3PI_8: f64 = 2.414213562373095;
+const ATAN_PI_8: [f64; 2] = [FRAC_PI_8, 3.060132146563891e-18];
+const ATAN_3PI_8: [f64; 2] = [1.1780972450961724, 2.7563998718653792e-17];
+/// pi/4 and pi/2 in two parts.
+const PI_4: [f64; 2] = [FRAC_PI_4, 3.061616997868383e-17];
+const PI_2: [f64; 2] = [FRAC_PI_2, 6.123233995736766e-17];
 
-/// arctan of every lane: reduced to |t| <= tan(pi/8) as in Cephes atan, by t = -1/x above tan(3 pi/8) and
-/// t = (x-1)/(x+1) above tan(pi/8) (Cephes: 0.66), then t + t^3 g(t^2) with the polynomial [`ATAN_G`] (one
-/// division in all, where Cephes' rational form takes two).
+/// arctan of every lane: |x| between bounds k and k + 1 of [`ATAN_BOUNDS`] (k = 0 below the first) as
+/// arctan c + arctan t about c = tan(k pi/8) rounded, t = (|x| - c)/(1 + c |x|), for k = 0 .. 3, and beyond the last
+/// bound as pi/2 + arctan t, t = -1/|x|; so |t| <= tan(pi/16), and arctan t = t + t^3 g(t^2) with the polynomial
+/// [`ATAN_G`]. One division, where Cephes' rational form takes two (docs/simd.md#atan-polynomial).
 #[inline(always)]
 pub fn atan(x: Lanes) -> Lanes {
     let a = x.abs();
-    let big = a.gt(T3P8);
-    let mid = a.gt(TP8).and(!big);
-    let num = big.select(-1.0, mid.select(a - 1.0, a));
-    let den = big.select(a, mid.select(a + 1.0, 1.0));
-    let t = num / den;
-    let base = big.select(FRAC_PI_2, mid.select(FRAC_PI_4, 0.0));
-    let more = big.select(MOREBITS, mid.select(0.5 * MOREBITS, 0.0));
+    // The masks and parts written out: closures of lanes would be compiled without the entry point's features
+    // (docs/simd.md#design).
+    let (k1, k2, k3, k4) = (
+        a.gt(ATAN_BOUNDS[0]),
+        a.gt(ATAN_BOUNDS[1]),
+        a.gt(ATAN_BOUNDS[2]),
+        a.gt(ATAN_BOUNDS[3]),
+    );
+    let c = k3.select(TAN_3PI_8, k2.select(1.0, k1.select(TAN_PI_8, 0.0)));
+    let t = k4.select(-1.0, a - c) / k4.select(a, a.mul_add(c, 1.0));
+    let high = k4.select(
+        PI_2[0],
+        k3.select(
+            ATAN_3PI_8[0],
+            k2.select(PI_4[0], k1.select(ATAN_PI_8[0], 0.0)),
+        ),
+    );
+    let low = k4.select(
+        PI_2[1],
+        k3.select(
+            ATAN_3PI_8[1],
+            k2.select(PI_4[1], k1.select(ATAN_PI_8[1], 0.0)),
+        ),
+    );
     let z = t * t;
     let r = t.mul_add(z * poly(z, &ATAN_G), t);
-    (base + (r + more)).copysign(x)
+    (high + (r + low)).copysign(x)
 }
 
 /// arccos of every lane: 2 arctan(sqrt((1 - x)/(1 + x))), the half-angle form over [`atan`] (1 - x is exact where

@@ -84,10 +84,21 @@ fn check(
     ours: impl Fn(Lanes) -> Lanes,
     exact: impl Fn(f64) -> f64,
 ) {
+    check_at(name, bound, &arguments(dense), ours, exact);
+}
+
+/// [`check`] over the arguments `xs`.
+fn check_at(
+    name: &str,
+    bound: f64,
+    xs: &[f64],
+    ours: impl Fn(Lanes) -> Lanes,
+    exact: impl Fn(f64) -> f64,
+) {
     if !runs() {
         return;
     }
-    let (e, at) = max_ulps(&arguments(dense), ours, exact);
+    let (e, at) = max_ulps(xs, ours, exact);
     eprintln!("{name}: max {e} ulp at {at:e}");
     assert!(e <= bound, "{name}: {e} ulp at {at:e}");
 }
@@ -107,11 +118,21 @@ fn runs() -> bool {
 #[test]
 fn atan_is_within_its_bound_of_libm() {
     check("atan", 2.0, (-20.0, 20.0), math::atan, f64::atan);
+    // Densely about the bounds of its reduction, tan((2k - 1) pi/16), where the reduced argument is largest and,
+    // above each bound, the sum arctan c + arctan t cancels most.
+    let near: Vec<f64> = (1..=4)
+        .flat_map(|k| {
+            let bound = (f64::from(2 * k - 1) * std::f64::consts::PI / 16.0).tan();
+            (0..100_000).map(move |i| bound * (1.0 + (f64::from(i) - 50_000.0) * 2e-8))
+        })
+        .flat_map(|x| [x, -x])
+        .collect();
+    check_at("atan about its bounds", 2.0, &near, math::atan, f64::atan);
 }
 
 #[test]
 fn acos_is_within_its_bound_of_libm() {
-    check("acos", 3.0, (-1.0, 1.0), math::acos, f64::acos);
+    check("acos", 2.0, (-1.0, 1.0), math::acos, f64::acos);
 }
 
 #[test]
