@@ -9,7 +9,8 @@ its scaling over one thread; the cost of one single-point ``steady_state`` call 
 the same batch through a straightforward numpy implementation of the pure-slip F_x0 and F_y0 formulas (4.E9)-(4.E30)
 alone: far less work than the full model (no combined slip, no moments, no rolling radius), so a lower bound on the
 work per point. Each batch figure is also given as its speed relative to that baseline (> 1: faster), beside issue
-10's targets.
+10's targets; and, for comparison and not a target, all outputs written again and again into one ``out=`` array,
+which spares the fresh 232 MB of each call (docs/simd.md#out).
 """
 
 from __future__ import annotations
@@ -143,12 +144,13 @@ def main() -> None:
     tyre.steady_state(fz[:1000], kappa[:1000], alpha[:1000], gamma[:1000])
     cores = os.cpu_count() or 1
 
-    def batch(outputs: Optional[Sequence[str]], threads: int) -> float:
-        run = lambda: tyre.steady_state(fz, kappa, alpha, gamma, outputs=outputs, threads=threads)  # noqa: E731
+    def batch(outputs: Optional[Sequence[str]], threads: int, out: Optional[Array] = None) -> float:
+        run = lambda: tyre.steady_state(fz, kappa, alpha, gamma, outputs=outputs, threads=threads, out=out)  # noqa: E731
         return float(best_seconds(run, args.repeat) * 1e9 / n)
 
     baseline = best_seconds(lambda: pure_slip_fx0_fy0(params, fz, kappa, alpha, gamma, pressure), args.repeat) * 1e9 / n
     full, forces = batch(None, 1), batch(tyrekit.FORCES, 1)
+    reused = batch(None, 1, np.empty((len(tyrekit.OUTPUT_NAMES), n)))
     full_all, forces_all = batch(None, cores), batch(tyrekit.FORCES, cores)
     single = single_call_microseconds(tyre, 20_000)
 
@@ -162,6 +164,7 @@ def main() -> None:
         print(f"  {what:58} {1e9 / ns:12,.0f} points/s  ({ns:7.1f} ns/point, {baseline / ns:5.2f} x baseline{target})")
 
     line("batch kernel, all 29 outputs, one thread", full, f"; target >= {TARGET_FULL:g} x")
+    line("batch kernel, all 29 outputs, one thread, one out= array", reused, "; not a target: no fresh memory")
     line("batch kernel, forces only (fx fy mz mx my), one thread", forces, f"; target >= {TARGET_FORCES:g} x")
     for what, ns, one in (("all 29 outputs", full_all, full), ("forces only", forces_all, forces)):
         line(

@@ -201,6 +201,47 @@ def test_outputs_are_views_of_one_block(mf61: tyrekit.Tyre) -> None:
     assert out.fx.base is not None and out.fx.base is out.mz.base  # rows of one (29, N) block, not copies
 
 
+@pytest.mark.parametrize("outputs", [None, ("fy", "mz"), tyrekit.FORCES])
+@pytest.mark.parametrize("shape", [(), (7,), (3, 1001)])
+def test_out_is_written_whole_and_is_the_result(mf61: tyrekit.Tyre, outputs: tuple | None, shape: tuple) -> None:
+    rng = np.random.default_rng(11)
+    inputs = dict(fz=rng.uniform(0.0, 9000.0, shape), kappa=0.05, alpha=rng.uniform(-0.3, 0.3, shape), gamma=0.02)
+    fresh = mf61.steady_state(**inputs, outputs=outputs)
+    k = len(fresh.names)
+    for fill in (np.nan, 1e300, -0.0):  # nothing of what was there survives
+        out = np.full((k,) + shape, fill)
+        result = mf61.steady_state(**inputs, outputs=outputs, out=out)
+        assert result.names == fresh.names and result.shape == shape
+        for j, name in enumerate(fresh.names):
+            value = getattr(result, name)
+            assert np.shares_memory(value, out[j]) if shape else value == out[j]  # numpy scalars of one point
+            bits = np.asarray(getattr(fresh, name)).view(np.int64)
+            np.testing.assert_array_equal(np.asarray(value).view(np.int64), bits)
+
+
+def test_out_of_another_shape_type_layout_or_writeability_is_refused(mf61: tyrekit.Tyre) -> None:
+    alpha = np.linspace(-0.2, 0.2, 11)
+    with pytest.raises(ValueError, match=r"shape \(29, 10\).*need \(29, 11\)"):
+        mf61.steady_state(4000.0, alpha=alpha, out=np.empty((29, 10)))
+    with pytest.raises(ValueError, match=r"need \(2, 11\)"):
+        mf61.steady_state(4000.0, alpha=alpha, outputs=("fx", "fy"), out=np.empty((29, 11)))
+    with pytest.raises(TypeError, match="float64.*float32"):
+        mf61.steady_state(4000.0, alpha=alpha, out=np.empty((29, 11), dtype=np.float32))
+    with pytest.raises(TypeError, match="float64.*list"):
+        mf61.steady_state(4000.0, alpha=alpha, out=[0.0] * 29)  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="C-contiguous"):
+        mf61.steady_state(4000.0, alpha=alpha, out=np.empty((11, 29)).T)
+    read_only = np.empty((29, 11))
+    read_only.flags.writeable = False
+    with pytest.raises(ValueError, match="read-only"):
+        mf61.steady_state(4000.0, alpha=alpha, out=read_only)
+    shared = np.zeros((29, 11))
+    shared[2] = alpha
+    with pytest.raises(ValueError, match="shares memory with an input"):
+        mf61.steady_state(4000.0, alpha=shared[2], out=shared)
+    np.testing.assert_array_equal(shared[2], alpha)  # refused before anything was written
+
+
 def test_a_parameter_set_after_an_evaluation_is_used_by_the_next(mf61: tyrekit.Tyre) -> None:
     before = mf61.steady_state(5000.0, alpha=0.05).fy
     mf61.params["PDY1"] = 2.0 * mf61.params["PDY1"]

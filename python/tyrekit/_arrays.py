@@ -49,6 +49,24 @@ def flat(*values: npt.ArrayLike, constants: bool = False) -> Tuple[Tuple[int, ..
     ]
 
 
+def out_table(out: object, shape: Tuple[int, ...]) -> Array:
+    """``out`` of :meth:`tyrekit.Tyre.steady_state` as the (k, N) table the compiled core writes, a view of it.
+
+    TypeError if it is not a float64 numpy array; ValueError if its shape is not ``shape`` ((k,) and the broadcast
+    shape of the inputs) or it is not C-contiguous (a reshape would then write into a copy). The core refuses one
+    that is read-only or shares memory with an input.
+    """
+    if not isinstance(out, np.ndarray) or out.dtype != np.float64:
+        kind = out.dtype if isinstance(out, np.ndarray) else type(out).__name__
+        raise TypeError(f"out: a float64 numpy array is needed, not {kind}")
+    if out.shape != shape:
+        raise ValueError(f"out has shape {out.shape}, the outputs asked for at these points need {shape}")
+    if not out.flags.c_contiguous:
+        raise ValueError("out is not C-contiguous")
+    table: Array = out.reshape(shape[0], int(np.prod(shape[1:], dtype=np.int64)))
+    return table
+
+
 def columns(table: Array, shape: Tuple[int, ...]) -> Tuple[Array, ...]:
     """The columns of an (N, M) core result, each reshaped to ``shape``."""
     return tuple(np.ascontiguousarray(table[:, j]).reshape(shape) for j in range(table.shape[1]))

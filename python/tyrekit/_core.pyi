@@ -69,6 +69,7 @@ class Tyre:
         omega: Optional[npt.NDArray[np.float64]],
         options: Options,
         outputs: Optional[Sequence[str]] = None,
+        out: Optional[npt.NDArray[np.float64]] = None,
     ) -> npt.NDArray[np.float64]: ...
     def evaluate_point(
         self,

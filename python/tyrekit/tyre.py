@@ -10,7 +10,7 @@ import numpy as np
 import numpy.typing as npt
 
 from tyrekit import _core
-from tyrekit._arrays import INPUTS, flat, real_array
+from tyrekit._arrays import INPUTS, flat, out_table, real_array
 from tyrekit.options import DEFAULT, Options, resolve
 from tyrekit.result import SteadyState, output_names
 
@@ -229,6 +229,7 @@ class Tyre:
         omega: Optional[ArrayLike] = None,
         outputs: Optional[Sequence[str]] = None,
         options: Optional[Options] = None,
+        out: Optional[Array] = None,
         **changes: Any,
     ) -> SteadyState:
         """Steady-state Magic Formula 6.1.2 forces and moments (Pacejka 2012, section 4.3.2, (4.E1)-(4.E78)).
@@ -262,6 +263,11 @@ class Tyre:
         options : Options, optional
             How to evaluate (variant, input forms, limits, turn slip, formulation, ply-steer and conicity,
             threads); default ``Options()``: MF-Tyre forms, limits on.
+        out : numpy.ndarray, optional
+            Where to write the outputs, as numpy's ``out=``: a writeable C-contiguous float64 array of shape
+            ``(k,) + shape`` (k outputs computed, ``shape`` the broadcast shape of the inputs) that shares no memory
+            with the inputs. The result's arrays are then views of its rows. A batch evaluated again and again
+            into one array does not pay for fresh memory each time (docs/simd.md#out).
         **changes : Any
             Fields of :class:`Options` that override those of ``options``, e.g. ``variant="book"``,
             ``limits=False``, ``turn_slip=True``.
@@ -275,29 +281,33 @@ class Tyre:
         ------
         ValueError
             For an option value the core does not accept (the message lists the valid ones), an unknown output
-            name (the message lists the outputs), inputs that do not broadcast, or parameters the equations
-            cannot use (e.g. FNOMIN <= 0).
+            name (the message lists the outputs), inputs that do not broadcast, parameters the equations
+            cannot use (e.g. FNOMIN <= 0), or an ``out`` of another shape, not C-contiguous, read-only or sharing
+            memory with an input.
         TypeError
-            For a keyword that is neither an input nor a field of :class:`Options`, and for an input that is None,
-            a masked array, or not real numbers (text, dates and times, objects, complex numbers).
+            For a keyword that is neither an input nor a field of :class:`Options`, for an input that is None,
+            a masked array, or not real numbers (text, dates and times, objects, complex numbers), and for an
+            ``out`` that is not a float64 numpy array.
         """
         chosen = DEFAULT if options is None and not changes else resolve(options, changes)
         names = _core.OUTPUT_NAMES if outputs is None else output_names(outputs)
         picked = None if outputs is None else names
-        # one point of plain numbers: evaluated without arrays, with the model of the last call
-        point = self._core.evaluate_point(fz, kappa, alpha, gamma, phit, vx, p, omega, chosen, picked)
-        if point is not None:
-            return SteadyState(point, names)
+        if out is None:
+            # one point of plain numbers: evaluated without arrays, with the model of the last call
+            point = self._core.evaluate_point(fz, kappa, alpha, gamma, phit, vx, p, omega, chosen, picked)
+            if point is not None:
+                return SteadyState(point, names)
         params = self.params
         vx = params["LONGVL"] if vx is None else vx
         p = params["INFLPRES"] if p is None else p
         given = (fz, kappa, alpha, gamma, phit, vx, p) + (() if omega is None else (omega,))
         shape, columns = flat(*(real_array(name, value) for name, value in zip(INPUTS, given)), constants=True)
         fz_, kappa_, alpha_, gamma_, phit_, vx_, p_, *omega_ = columns
+        table = None if out is None else out_table(out, (len(names),) + shape)
         rows = self._core.evaluate(
-            fz_, kappa_, alpha_, gamma_, phit_, vx_, p_, omega_[0] if omega_ else None, chosen, picked
+            fz_, kappa_, alpha_, gamma_, phit_, vx_, p_, omega_[0] if omega_ else None, chosen, picked, table
         )
-        return SteadyState(rows.reshape((len(names),) + shape), names)
+        return SteadyState(rows.reshape((len(names),) + shape) if out is None else out, names)
 
     def evaluate_table(
         self,

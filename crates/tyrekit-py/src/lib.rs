@@ -4,7 +4,10 @@
 //! place ([`tir_error`], [`eval_error`]), a `tyrekit.Options` is turned into core [`Options`] in one place
 //! ([`parse_options`]), and nothing here panics across the boundary.
 
-use numpy::{PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
+use numpy::{
+    BorrowError, PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2,
+    PyUntypedArrayMethods,
+};
 use pyo3::exceptions::{PyKeyError, PyOSError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyFloat, PyInt, PyTuple};
@@ -436,8 +439,9 @@ impl PyTyre {
     /// Evaluate the steady-state model at N points given as contiguous float64 1-D arrays of equal length, or of
     /// one value for every point (SI units, ISO-W axes), with `options` (a `tyrekit.Options`): the outputs named
     /// in `outputs` (default all, in OUTPUT_NAMES order), each worked out with only what it needs, as a (k, N)
-    /// C-contiguous float64 array whose row j is output `outputs[j]`.
-    #[pyo3(signature = (fz, kappa, alpha, gamma, phit, vx, p, omega, options, outputs = None))]
+    /// C-contiguous float64 array whose row j is output `outputs[j]`: `out` where given (a writeable one of that
+    /// shape, sharing no memory with the inputs), else a new one.
+    #[pyo3(signature = (fz, kappa, alpha, gamma, phit, vx, p, omega, options, outputs = None, out = None))]
     #[allow(
         clippy::too_many_arguments,
         reason = "one argument per input column of the batch, the options and the outputs"
@@ -455,6 +459,7 @@ impl PyTyre {
         omega: Option<PyReadonlyArray1<'py, f64>>,
         options: &Bound<'py, PyAny>,
         outputs: Option<Vec<String>>,
+        out: Option<Bound<'py, PyArray2<f64>>>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let columns = output_positions(outputs)?;
         let (model, threads) = self.model_for(options)?;
@@ -471,10 +476,28 @@ impl PyTyre {
         let batch = arrays.batch()?;
         let n = batch.points();
         let threads = threads_for(threads, n);
-        // numpy's allocation: large arrays get huge pages (docs/simd.md#speed)
-        let table = PyArray2::<f64>::zeros(py, [columns.len(), n], false);
-        let mut view = table.readwrite();
-        let values = view.as_slice_mut()?;
+        let shape = [columns.len(), n];
+        let table = match out {
+            Some(table) if table.shape() != shape => {
+                return Err(PyValueError::new_err(format!(
+                    "out has shape {:?}, the outputs asked for at these points need {shape:?}",
+                    table.shape()
+                )))
+            }
+            Some(table) => table,
+            // numpy's allocation: large arrays get huge pages (docs/simd.md#speed)
+            None => PyArray2::<f64>::zeros(py, shape, false),
+        };
+        let mut view = table.try_readwrite().map_err(|e| {
+            PyValueError::new_err(match e {
+                BorrowError::NotWriteable => "out is read-only",
+                // the inputs are borrowed for reading: an out that overlaps one is refused here
+                _ => "out shares memory with an input, or another call is writing it",
+            })
+        })?;
+        let values = view
+            .as_slice_mut()
+            .map_err(|_| PyValueError::new_err("out is not C-contiguous"))?;
         py.detach(|| evaluate_columns(&model, &batch, &columns, values, threads))
             .map_err(|e| eval_error(&e))?;
         Ok(table)
