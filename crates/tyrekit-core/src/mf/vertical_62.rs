@@ -49,15 +49,22 @@ pub(crate) fn loaded_radius(
     if !reached {
         return (f64::NAN, f64::NAN, f64::NAN); // no load as high as the target above the rim: not a tyre state
     }
-    // Illinois regula falsi on [lo, hi], g(lo) >= 0 > g(hi), until the bracket is a few ulps wide.
+    // Illinois regula falsi on [lo, hi], g(lo) >= 0 > g(hi), until the bracket is a few ulps wide; a secant point
+    // that rounds onto an end (that end's residual all but zero) becomes a point 2 ulps inside it, not the
+    // midpoint (docs/outputs.md#vertical-62).
     let mut side = 0;
     for _ in 0..RL_REFINE_STEPS {
         if hi - lo <= 4.0 * f64::EPSILON * hi {
             break;
         }
         let rl = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+        let inside = 2.0 * f64::EPSILON * hi;
         let rl = if rl > lo && rl < hi {
             rl
+        } else if rl >= hi {
+            hi - inside
+        } else if rl <= lo {
+            lo + inside
         } else {
             0.5 * (lo + hi)
         };

@@ -1130,7 +1130,12 @@ pub(super) fn loaded_radius_62(
             break;
         }
         let rl = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-        let rl = rl.gt(lo).and(rl.lt(hi)).select(rl, 0.5 * (lo + hi));
+        let inside = 2.0 * f64::EPSILON * hi;
+        let rl = rl.gt(lo).and(rl.lt(hi)).select(
+            rl,
+            rl.ge(hi)
+                .select(hi - inside, rl.le(lo).select(lo + inside, 0.5 * (lo + hi))),
+        );
         let g = load_62(m, pt, &v, rl).0 - target;
         let up = refining.and(g.ge(0.0));
         let down = refining.and(!g.ge(0.0));
