@@ -1078,6 +1078,9 @@ fn load_62(m: &Model, pt: &Point, v: &Vertical62, rl: Lanes) -> (Lanes, Lanes) {
     (none.select(0.0, fz), none.select(0.0, rho))
 }
 
+/// Steps of the MF 6.2 loaded radius's downward scan evaluated together.
+const SCAN_BLOCK: usize = 4;
+
 /// `vertical_62::loaded_radius`, the MF 6.2 vertical model (docs/outputs.md#vertical-62): (rho_z, R_l, C_z), R_l
 /// the physical root of F_z(R_l) = F_z. Each lane scans down from R_Omega to a sign change and refines its bracket
 /// (Illinois regula falsi) until its own stopping rule holds, and stays put while the others go on, so that it
@@ -1108,18 +1111,33 @@ pub(super) fn loaded_radius_62(
     let (mut lo, mut g_lo) = (hi, g_hi);
     let mut scanning = !zero.or(at_r_omega);
     let searching = scanning;
-    for _ in 0..vertical_62::RL_SCAN_STEPS {
-        if !scanning.any() {
-            break;
+    // The scan takes SCAN_BLOCK steps at a time: their loads do not depend on each other, so the CPU overlaps
+    // them, where one step after another waits for each (docs/outputs.md#vertical-62). Each lane then takes
+    // them in order and stops where the scalar path stops, so that the bracket is the scalar path's.
+    let mut steps = 0;
+    while steps < vertical_62::RL_SCAN_STEPS && scanning.any() {
+        let mut next = [hi; SCAN_BLOCK];
+        let mut at = hi;
+        for point in &mut next {
+            at = (at - step).max(0.0);
+            *point = at;
         }
-        let next = (hi - step).max(0.0);
-        let g = load_62(m, pt, &v, next).0 - target;
-        lo = scanning.select(next, lo);
-        g_lo = scanning.select(g, g_lo);
-        let on = scanning.and(!g.ge(0.0).or(next.eq(0.0)));
-        hi = on.select(next, hi);
-        g_hi = on.select(g, g_hi);
-        scanning = on;
+        let mut excess = [Lanes::splat(0.0); SCAN_BLOCK];
+        for (g, &point) in excess.iter_mut().zip(&next) {
+            *g = load_62(m, pt, &v, point).0 - target;
+        }
+        for (&point, &g) in next.iter().zip(&excess) {
+            if steps == vertical_62::RL_SCAN_STEPS {
+                break;
+            }
+            lo = scanning.select(point, lo);
+            g_lo = scanning.select(g, g_lo);
+            let on = scanning.and(!g.ge(0.0).or(point.eq(0.0)));
+            hi = on.select(point, hi);
+            g_hi = on.select(g, g_hi);
+            scanning = on;
+            steps += 1;
+        }
     }
     let reached = g_lo.ge(0.0);
     let mut refining = searching.and(reached);
