@@ -3,15 +3,19 @@
 from __future__ import annotations
 
 import math
+import warnings
 from pathlib import Path
-from typing import Dict, List
+from typing import Dict, List, Tuple
 
 import numpy as np
 import pytest
 
 import tyrekit
-from conftest import MF61
+from conftest import BOOK_APP3, MF61
 from tyrekit import fit
+from tyrekit.fit.fitter import fit as run_fit
+from tyrekit.fit.synthetic import synthetic_run
+from tyrekit.io import implausible
 
 TTC_NAMES = ["ET", "V", "N", "SA", "IA", "RL", "RE", "P", "FX", "FY", "FZ", "MX", "MZ", "SR", "SL", "AMBTMP"]
 TTC_UNITS = ["s", "kph", "rpm", "deg", "deg", "cm", "cm", "kPa", "N", "N", "N", "N-m", "N-m", "none", "none", "degC"]
@@ -235,6 +239,76 @@ def test_unknown_suffix_is_refused(tmp_path: Path) -> None:
 def test_concat_makes_time_continuous() -> None:
     a = fit.Dataset({"t": np.array([0.0, 1.0]), "fz": np.array([1.0, 2.0]), "fy": np.array([3.0, 4.0])}, "a")
     b = fit.Dataset({"t": np.array([5.0, 6.0]), "fz": np.array([1.0, 2.0])}, "b")
-    joined = fit.Dataset.concat([a, b])
+    with pytest.warns(fit.DataWarning, match="b: has no channel fy, which other files of the join have"):
+        joined = fit.Dataset.concat([a, b])
     np.testing.assert_array_equal(joined["t"], [0.0, 1.0, 2.0, 3.0])
-    assert "fy" not in joined and any("fy" in n for n in joined.notes)
+    np.testing.assert_array_equal(joined["fy"], [3.0, 4.0, np.nan, np.nan])
+
+
+def test_a_slip_ratio_of_zero_is_data_where_the_wheel_rolls_freely() -> None:
+    n = 200
+    vx, fz = np.full(n, 11.0), np.full(n, 1500.0)
+    free = {"vx": vx, "fz": fz, "fx": np.linspace(-30.0, 20.0, n)}
+    driven = {"vx": vx, "fz": fz, "fx": np.linspace(-1500.0, 1500.0, n)}
+    assert implausible("kappa", np.full(n, -0.0), free) == ""
+    assert "not a free-rolling wheel" in implausible("kappa", np.zeros(n), driven)
+    assert implausible("kappa", np.full(n, 0.01), free) == "constant at 0.01"
+    assert implausible("fx", np.zeros(n), free) == "constant at 0"
+
+
+def write_csv(data: fit.Dataset, path: Path, channels: Tuple[str, ...]) -> None:
+    """``channels`` of ``data`` as a CSV of columns named like them (ISO-W, SI)."""
+    np.savetxt(
+        path, np.column_stack([data[c] for c in channels]), delimiter=",", header=",".join(channels), comments=""
+    )
+
+
+CSV_CHANNELS = ("t", "fz", "kappa", "alpha", "gamma", "vx", "fx", "fy", "mz")
+
+
+def test_a_kappa_column_at_zero_survives_a_csv_join_and_both_sweeps_are_fitted(tmp_path: Path) -> None:
+    truth = tyrekit.read_tir(BOOK_APP3)
+    loads = (2000.0, 4000.0, 6000.0)
+    cornering = synthetic_run(truth, sweep="alpha", loads=loads, rate=10.0, seed=3)
+    braking = synthetic_run(truth, sweep="kappa", loads=loads, rate=10.0, seed=4)
+    assert np.all(cornering["kappa"] == 0.0)
+    write_csv(cornering, tmp_path / "alpha.csv", CSV_CHANNELS)
+    write_csv(braking, tmp_path / "kappa.csv", CSV_CHANNELS)
+    alone = fit.read_csv(tmp_path / "alpha.csv")
+    assert "kappa" in alone and not alone.refused
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", fit.DataWarning)
+        joined = fit.read_many([tmp_path / "alpha.csv", tmp_path / "kappa.csv"])
+    np.testing.assert_array_equal(joined["kappa"], np.concatenate([cornering["kappa"], braking["kappa"]]))
+    result = run_fit(fit.condition(joined), stages=["fx0", "fy0"], refine=False)
+    assert [o.skipped for o in result.stages] == ["", ""]
+    assert result.report.metric("fx0").r2 > 0.99 and result.report.metric("fy0").r2 > 0.99
+
+
+def test_a_join_fills_a_known_kappa_and_warns_of_an_unknown_one() -> None:
+    n = 300
+    common = {"t": np.arange(n) * 0.1, "fz": np.full(n, 1500.0), "alpha": np.linspace(-0.1, 0.1, n)}
+    swept = fit.Dataset({**common, "kappa": np.linspace(-0.2, 0.2, n), "fx": np.linspace(-1500, 1500, n)}, "db")
+    free = fit.Dataset({**common, "fx": np.linspace(-40.0, 10.0, n)}, "cornering")
+    driven = fit.Dataset({**common, "fx": np.linspace(-1500, 1500, n)}, "braking")
+    joined = fit.Dataset.concat([free, swept])
+    assert np.all(joined["kappa"][:n] == 0.0)
+    assert any("cornering: no slip ratio; kappa = 0 filled in" in note for note in joined.notes)
+    with pytest.warns(fit.DataWarning, match="braking: has no channel kappa"):
+        joined = fit.Dataset.concat([driven, swept])
+    assert np.all(np.isnan(joined["kappa"][:n])) and np.all(np.isfinite(joined["kappa"][n:]))
+    with pytest.warns(fit.DataWarning, match=f"{n} samples without a finite kappa left out of the fit"):
+        result = run_fit(joined, stages=["fx0"], refine=False)
+    assert result.stages[0].samples <= n
+
+
+def test_a_stage_without_its_sweeps_warns_and_says_what_it_lacked() -> None:
+    truth = tyrekit.read_tir(BOOK_APP3)
+    data = fit.condition(synthetic_run(truth, sweep="alpha", loads=(2000.0, 4000.0), rate=8.0, seed=5))
+    with pytest.warns(
+        fit.DataWarning,
+        match=r"stage fx0 \(Fx, pure longitudinal slip\) not fitted: 0 samples of "
+        r"slip-ratio sweeps \(kappa swept within a block\) at alpha ~ 0",
+    ):
+        result = run_fit(data, stages=["fx0", "fy0"], refine=False)
+    assert result.report.lines().__next__() == "stages: 1 of 2 fitted; not fitted: fx0"

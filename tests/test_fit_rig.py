@@ -167,8 +167,12 @@ def test_cornering_wheel_speed_is_blanked(pair) -> None:
     assert columns["RE"].min() < -1e5 and columns["RE"].max() > 1e5
     assert np.all(columns["SR"] == -1.0)
     assert np.all((corner["rl"] > 0.17) & (corner["rl"] < 0.21))
-    # the readers refuse all three, and read kappa from SL even when asked for SR
+    # the free-rolling wheel's slip ratio is written as exactly -0, as the real rig writes it
+    assert np.all(columns["SL"] == 0.0) and np.all(np.signbit(columns["SL"]))
+    # the readers refuse all three, keep SL (data: the wheel rolled freely) and read kappa from it even when
+    # asked for SR
     assert {r.channel for r in corner.refused} == {"N", "RE", "SR"}
+    assert np.all(corner["kappa"] == 0.0)
     assert "omega" not in corner and "re" not in corner
     np.testing.assert_allclose(pair["corner.sr"]["kappa"], columns["SL"])
     assert any("slip channel SR refused, kappa read from SL" in n for n in pair["corner.sr"].notes)
@@ -250,3 +254,15 @@ def test_runs_are_deterministic_and_scale_is_checked() -> None:
 def test_run_needs_units_for_every_channel() -> None:
     with pytest.raises(ValueError, match="units"):
         fit.TtcRun({"ET": np.zeros(3), "FZ": np.zeros(3)}, {"ET": "s"}, "tyre", "test")
+
+
+def intercept(data: fit.Dataset) -> float:
+    """The constant of a least-squares fit of M_x on (1, F_y, F_z, gamma F_z), as measured on the real pair."""
+    basis = np.column_stack([np.ones(len(data)), data["fy"], data["fz"], data["gamma"] * data["fz"]])
+    return float(np.linalg.lstsq(basis, data["mx"], rcond=None)[0][0])
+
+
+def test_each_run_has_its_own_mx_zero(pair) -> None:
+    corner, drive = intercept(pair["corner"]), intercept(pair["drive"])
+    assert -15.0 < corner < -5.0 and -70.0 < drive < -50.0
+    assert -60.0 < drive - corner < -40.0

@@ -2,11 +2,13 @@
 
 A cornering run (.dat) and a drive/brake run (.mat) of a known Formula Student tyre, with the artefacts of the
 real files: blocks cut by gaps in time, five and four load levels that wander with the forces by +-5 and +-9 %,
-the blanked wheel speed of the cornering file (N about 0, SR = -1, RE far beyond any radius), SR offset from SL,
-hysteresis of the slip and a friction level that follows the tyre temperature. The fit must find every level,
-refuse the blanked channels, read kappa from SL, start from a physical radius and reach the noise: on every
-fitted sample of each kind of sweep, its RMS error in F_x, F_y and M_z may exceed that of the tyre that made
-the data by 2 % at most, and M_x must be followed (R^2 > 0.9).
+the blanked wheel speed of the cornering file (N about 0, SR = -1, RE far beyond any radius, SL exactly -0), SR
+offset from SL, an M_x zero of each run's own, hysteresis of the slip and a friction level that follows the tyre
+temperature. The fit must find every level, refuse the blanked channels, keep the free-rolling SL and the
+drive/brake run's slip ratio through the join, fit every stage the data hold, start from a physical radius and
+reach the noise: on every fitted sample of each kind of sweep, its RMS error in F_x, F_y and M_z may exceed that
+of the tyre that made the data by 2 % at most; each run's M_x offset must be found, and M_x less it followed
+(R^2 > 0.9).
 """
 
 from __future__ import annotations
@@ -59,8 +61,11 @@ def test_levels_refusals_and_slip(fitted) -> None:
     for channel in ("N", "SR", "RE"):
         assert f"{files[0].name}: channel {channel} refused" in result.stdout
     assert f"{files[1].name}: channel" not in result.stdout
+    assert f"{files[0].name}: channel SL" not in result.stdout
     assert "kappa from SL" in result.stdout
-    assert "warning" not in result.stderr
+    warned = [line for line in result.stderr.splitlines() if "warning" in line]
+    assert warned == ["tyrekit: warning: stage my (My, rolling resistance) not fitted: no my channel in the data"]
+    assert "stages: 8 of 9 fitted; not fitted: my" in result.stdout
     assert re.search(r"UNLOADED_RADIUS = 0\.203\d* m \(loaded radius extrapolated to zero load\)", result.stdout)
     assert "refine: done" in result.stderr and "iteration 1," not in result.stderr
 
@@ -86,10 +91,22 @@ def errors(tyre: tyrekit.Tyre, data: fit.Dataset) -> Dict[Tuple[str, str], Tuple
     return out
 
 
+def reported_offsets(report: str) -> Dict[str, float]:
+    """File name -> the M_x offset the report gives for it [N m]."""
+    found = re.findall(r"offset: \S*?([^/\s]+): mx offset ([-+][\d.e+-]+) N m \(removed\)", report)
+    return {name: float(value) for name, value in found}
+
+
 def test_fit_reaches_the_noise(fitted) -> None:
     truth, files, out, result = fitted
     assert result.returncode == 0, result.stderr
+    offsets = reported_offsets(result.stdout)
+    assert set(offsets) == {files[0].name, files[1].name}, result.stdout
+    # the generator's zeros (rig.CORNERING_OFFSETS, rig.DRIVE_BRAKE_OFFSETS: -10 and -70 N m)
+    assert abs(offsets[files[0].name] + 10.0) < 1.5 and abs(offsets[files[1].name] + 70.0) < 1.5, offsets
     data = fit.free_rolling(fit.condition(fit.read_many(files)), 0.02)
+    runs = data.files()
+    data = data.with_channels({"mx": data["mx"] - np.where(runs == 0, *(offsets[f.name] for f in files))})
     mine, theirs = errors(tyrekit.read_tir(out), data), errors(truth, data)
     for key in (
         ("side-slip", "fy"),

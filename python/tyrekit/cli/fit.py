@@ -8,14 +8,15 @@ Prints per-stage progress to stderr and the report table to stdout; mistakes in 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import sys
 import time
 import warnings
-from typing import Any, Callable, Dict, List, Tuple, Union
+from typing import Any, Callable, Dict, Iterator, List, Tuple, Union
 
 from tyrekit.cli.common import PROG, Commands, UserError, at_least
-from tyrekit.fit.fitter import LOSSES, MAX_SAMPLES, Progress, check_options, fit, load_files
+from tyrekit.fit.fitter import LOSSES, MAX_SAMPLES, Progress, check_options, compare, fit, load_files
 from tyrekit.fit.stages import STAGE_NAMES
 from tyrekit.io.tir import read_tir
 from tyrekit.views.fit_report import write_pdf
@@ -56,6 +57,13 @@ def add_parser(commands: Commands) -> None:
     fit.add_argument("--output", "-o", required=True, metavar="TIR", help="where to write the fitted .tir")
     fit.add_argument("--report", metavar="PDF", help="write the report and figures to this PDF")
     fit.add_argument("--start", metavar="TIR", help="start from this .tir (default: defaults sized from the data)")
+    fit.add_argument(
+        "--compare",
+        metavar="TIR",
+        action="append",
+        default=[],
+        help="measure this .tir on the same samples and show its RMS and R^2 beside the fitted file's (repeatable)",
+    )
     add_fit_options(fit)
     fit.set_defaults(run=run)
 
@@ -220,16 +228,17 @@ def run(args: argparse.Namespace) -> int:
         except ImportError:
             raise UserError("--report needs matplotlib: python -m pip install 'tyrekit[fit]'") from None
     start = read_tir(args.start) if args.start else None
+    others = {os.path.basename(path): read_tir(path) for path in args.compare}
     clock = time.perf_counter()
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
+    with _warnings_printed():
         data = load_files(args.data, **reading)
-    for warning in caught:
-        print(f"{PROG}: warning: {warning.message}", file=sys.stderr)
     for refused in data.refused:
         print(f"{PROG}: {refused}", file=sys.stderr)
     print(f"{PROG}: {len(data)} samples from {len(args.data)} file(s)", file=sys.stderr)
-    result = fit(data, start=start, progress=_progress(sys.stderr.isatty()), **fitting)
+    with _warnings_printed():
+        result = fit(data, start=start, progress=_progress(sys.stderr.isatty()), **fitting)
+    if others:
+        result = compare(result, others)
     deviation = result.write_tir(args.output)
     print(result.report.to_text())
     print(
@@ -240,6 +249,16 @@ def run(args: argparse.Namespace) -> int:
         write_pdf(result, args.report)
         print(f"wrote {args.report}")
     return 0
+
+
+@contextlib.contextmanager
+def _warnings_printed() -> Iterator[None]:
+    """Print to stderr, after the block, every warning raised inside it (each once)."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        yield
+    for message in dict.fromkeys(str(w.message) for w in caught):
+        print(f"{PROG}: warning: {message}", file=sys.stderr)
 
 
 def _progress(terminal: bool) -> Callable[[Progress], None]:

@@ -19,7 +19,6 @@ import warnings
 from typing import Any
 
 from tyrekit.fit.condition import (
-    DataWarning,
     Tolerances,
     bin_average,
     compensate_drift,
@@ -38,6 +37,7 @@ from tyrekit.io import (
     CHANNELS,
     DataError,
     Dataset,
+    DataWarning,
     TtcRun,
     read_csv,
     read_many,

@@ -19,7 +19,7 @@ import numpy as np
 import numpy.typing as npt
 
 from tyrekit.io.dataset import Array, Dataset, Dropped, LevelSet, Mask
-from tyrekit.io.errors import DataError
+from tyrekit.io.errors import DataError, DataWarning
 
 CONDITION_CHANNELS = ("fz", "gamma", "p", "vx")
 """Channels whose steps define an operating condition, in the order of their labels."""
@@ -38,12 +38,11 @@ MIN_BLOCK_SAMPLES = 50
 """Samples a recorded block needs for its median to count towards the levels (:func:`levels_of_blocks`)."""
 MIN_BLOCKS = 3
 """Recorded blocks a file needs for its levels to be found from block medians rather than the histogram."""
+MAX_BINS = 100_000
+"""Most bins of the histogram of :func:`find_levels`: a channel with a wild value (a corrupt sample of 1e11) gets
+wider bins rather than billions of them."""
 WARN_FRACTION = 0.1
 """Fraction of the samples above which conditioning warns of what it dropped."""
-
-
-class DataWarning(UserWarning):
-    """Conditioning dropped or refused a large part of the data; the message says what and why."""
 
 
 @dataclass(frozen=True)
@@ -87,10 +86,10 @@ class Tolerances:
 def find_levels(values: npt.ArrayLike, tolerance: float, min_fraction: float = 0.01) -> Array:
     """The nominal levels of a stepped channel, ascending.
 
-    The histogram of ``values`` with bins of ``tolerance``/2 is split into runs of dense bins (at least
-    ``min_fraction`` of the samples each, gaps of one bin bridged); each run is a level, its value the
-    median of its samples. Levels closer than ``tolerance`` are merged. Transitions between steps pass
-    through intermediate values quickly and leave no dense bin.
+    The histogram of ``values`` with bins of ``tolerance``/2 (wider if that makes more than :data:`MAX_BINS`) is
+    split into runs of dense bins (at least ``min_fraction`` of the samples each, gaps of one bin bridged); each
+    run is a level, its value the median of its samples. Levels closer than ``tolerance`` are merged. Transitions
+    between steps pass through intermediate values quickly and leave no dense bin.
 
     Parameters
     ----------
@@ -113,7 +112,7 @@ def find_levels(values: npt.ArrayLike, tolerance: float, min_fraction: float = 0
     lo, hi = float(x.min()), float(x.max())
     if hi - lo <= tolerance:
         return np.array([float(np.median(x))])
-    width = tolerance / 2.0
+    width = max(tolerance / 2.0, (hi - lo) / MAX_BINS)
     edges = np.arange(lo, hi + width, width)
     counts, edges = np.histogram(x, bins=edges)
     dense = counts >= max(min_fraction * x.size, 1)
@@ -466,14 +465,15 @@ def domain_mask(data: Dataset, domain: str, alpha_pure: float, kappa_pure: float
     Longitudinal sweeps are found by :func:`longitudinal_sweeps`: "pure_long" their samples with
     |alpha| <= alpha_pure; "pure_lat" the other (side-slip) sweeps' samples with |kappa| <= kappa_pure;
     "combined" every sample of the longitudinal sweeps (those at alpha ~ 0 pin the kappa-induced side force
-    S_Vykappa where the cornering data cannot); "all" every sample.
+    S_Vykappa where the cornering data cannot); "lateral" the side-slip sweeps' samples (every sample if there
+    are none); "all" every sample.
 
     Parameters
     ----------
     data : Dataset
         Measured, conditioned samples.
     domain : str
-        "pure_long", "pure_lat", "combined" or "all".
+        "pure_long", "pure_lat", "combined", "lateral" or "all".
     alpha_pure : float
         |alpha| up to which a sample counts as pure longitudinal slip [rad].
     kappa_pure : float
@@ -491,6 +491,7 @@ def domain_mask(data: Dataset, domain: str, alpha_pure: float, kappa_pure: float
         "pure_long": sweeps & (alpha <= alpha_pure),
         "pure_lat": ~sweeps & (kappa <= kappa_pure),
         "combined": sweeps,
+        "lateral": ~sweeps if not np.all(sweeps) else np.ones(len(data), dtype=bool),
         "all": np.ones(len(data), dtype=bool),
     }
     return masks[domain]

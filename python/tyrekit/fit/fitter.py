@@ -15,6 +15,7 @@ import contextlib
 import math
 import os
 import time
+import warnings
 from dataclasses import dataclass, field, replace
 from typing import (
     Callable,
@@ -31,8 +32,10 @@ from typing import (
 )
 
 import numpy as np
+import numpy.typing as npt
 
 from tyrekit.fit.condition import condition_groups, domain_mask, free_rolling, sweep_kinds
+from tyrekit.fit.offsets import overlap_offsets, remove, run_constants
 from tyrekit.fit.quality import FitReport, StageMetrics, WorstBlock, stage_metrics, summarise
 from tyrekit.fit.stages import (
     ALTERNATIVES,
@@ -51,6 +54,7 @@ from tyrekit.fit.stages import (
 )
 from tyrekit.fit.start import generic_start, seeds_for, set_ranges
 from tyrekit.io.dataset import Array, Dataset, Mask, PathLike
+from tyrekit.io.errors import DataWarning
 from tyrekit.io.tir import parse_tir, read_tir
 from tyrekit.options import Options
 from tyrekit.tyre import PARAMETERS, Tyre
@@ -95,6 +99,20 @@ REFINE_ITERATIONS = 60
 """Most residual evaluations of the refinement's optimiser (each iteration also takes a Jacobian). It usually
 stops before, when the cost stalls (:data:`STALL_DECREASE`): after 18 iterations on the full-size rig-like
 pair. Real data start it further from its end than rig-like data, whose stages already reach the noise."""
+DOMAINS = {
+    "pure_long": "slip-ratio sweeps (kappa swept within a block) at alpha ~ 0",
+    "pure_lat": "side-slip sweeps at kappa ~ 0",
+    "combined": "slip-ratio sweeps (kappa swept within a block)",
+    "lateral": "side-slip sweeps",
+    "all": "samples",
+}
+"""What the samples of each stage domain (:func:`tyrekit.fit.condition.domain_mask`) are, for the message of a
+stage skipped for want of them."""
+MODEL_INPUTS = ("fz", "kappa", "alpha", "gamma", "vx", "p")
+"""The channels the model is evaluated at (those present)."""
+RUN_OFFSETS = ("mx",)
+"""Stages whose residuals are compared less their mean per run (the least-squares zero offset of each run's
+transducer, docs/fitting.md#offsets)."""
 ALTERNATIVE_SAMPLES = 4000
 """Samples (an even subset of the stage's) on which the alternatives of a stage
 (:data:`tyrekit.fit.stages.ALTERNATIVES`) are fitted and compared; the chosen one is then fitted on all of the
@@ -331,7 +349,9 @@ def fit(
     fixed_set = {k.upper() for k in fixed}
     notes: List[str] = []
     with _single_threaded_blas():
-        dataset = free_rolling(dataset, kappa_pure)
+        dataset = _evaluable(free_rolling(dataset, kappa_pure))
+        offsets = list(overlap_offsets(dataset))
+        dataset = remove(dataset, offsets)
         if start is None:
             tyre, start_notes = generic_start(dataset, size)
             notes += [f"start: {n}" for n in start_notes]
@@ -377,6 +397,20 @@ def fit(
         for st in STAGES:
             if st.name in wanted and st.name not in REFINED_STAGES:
                 run(st, True)
+        for name in RUN_OFFSETS:
+            if any(o.stage == name and not o.skipped for o in outcomes):
+                channel = stage(name).channel
+                found = run_constants(
+                    dataset,
+                    dataset[channel] - _outputs(tyre, dataset, (channel,))[0],
+                    channel,
+                    f"the constant of the run's {channel}, fitted with the {name} stage",
+                )
+                offsets += found
+                dataset = remove(dataset, found)
+        for o in outcomes:
+            if o.skipped:
+                warnings.warn(f"stage {o.stage} ({o.title}) not fitted: {o.skipped}", DataWarning, stacklevel=2)
         metrics = tuple(
             m
             for st in STAGES
@@ -399,6 +433,7 @@ def fit(
             dropped=dataset.dropped,
             refused=dataset.refused,
             samples_read=dataset.samples_read,
+            offsets=tuple(offsets),
         )
         return FitResult(
             tyre=tyre,
@@ -409,6 +444,43 @@ def fit(
             kappa_pure=kappa_pure,
             notes=tuple(notes),
         )
+
+
+def compare(result: FitResult, tyres: Mapping[str, Tyre]) -> FitResult:
+    """The fit with other tyres measured beside it, on the same samples (:attr:`FitReport.compared`).
+
+    Parameters
+    ----------
+    result : FitResult
+        The fit.
+    tyres : Mapping[str, Tyre]
+        Name (e.g. the .tir file's) -> tyre.
+
+    Returns
+    -------
+    FitResult
+        The same fit, its report with the tyres' measures per kind of sweep and channel.
+    """
+    compared = tuple((name, assess(tyre, result.data, result.kappa_pure)[0]) for name, tyre in tyres.items())
+    report = replace(result.report, compared=result.report.compared + compared)
+    return replace(result, report=report)
+
+
+def _evaluable(data: Dataset) -> Dataset:
+    """The samples the model can be evaluated at: every channel of :data:`MODEL_INPUTS` present is finite (a join
+    leaves a channel NaN in the files that lack it); a :class:`tyrekit.io.DataWarning` counts those left out per
+    channel."""
+    bad = {c: ~np.isfinite(data[c]) for c in MODEL_INPUTS if c in data}
+    out = np.zeros(len(data), dtype=bool)
+    for channel, mask in bad.items():
+        if mask.any():
+            warnings.warn(
+                f"{data.source}: {int(mask.sum())} samples without a finite {channel} left out of the fit",
+                DataWarning,
+                stacklevel=3,
+            )
+            out |= mask
+    return data.select(~out) if out.any() else data
 
 
 def check_options(
@@ -621,7 +693,11 @@ def _run_stage(settings: _Settings, st: Stage, tyre: Tyre, dataset: Dataset, see
     mask = domain_mask(dataset, st.domain, settings.alpha_pure, settings.kappa_pure) & np.isfinite(dataset[st.channel])
     data = dataset.select(mask)
     if len(data) < MIN_SAMPLES:
-        return _skip(st, len(data), f"{len(data)} samples in its domain ({st.domain}), fewer than {MIN_SAMPLES}")
+        return _skip(
+            st,
+            len(data),
+            f"{len(data)} samples of {DOMAINS[st.domain]} (its domain {st.domain}), fewer than {MIN_SAMPLES}",
+        )
     params = tyre.params
     levels = levels_of(data, params["FNOMIN"])
     kept: List[Tuple[str, str]] = []
@@ -743,6 +819,7 @@ def _fit_passes(
             settings.progress,
             counts[0],
             counts[1],
+            [data.files()] if st.name in RUN_OFFSETS else None,
         )
         x, message = settings.least_squares_fit(problem, settings.max_iterations)
         initial_cost = problem.initial_cost if math.isnan(initial_cost) else initial_cost
@@ -753,6 +830,14 @@ def _fit_passes(
         else:
             params.update(best[1])
     return initial_cost, best[0], best[2]
+
+
+def _less_run_constants(residuals: Array, weights: Array, runs: npt.NDArray[np.intp]) -> Array:
+    """Weighted residuals (model - measured) x w less the least-squares constant c of each run: with c_g =
+    -sum(w^2 (model - measured)) / sum(w^2) over run g, the residual (model - measured + c_g) x w."""
+    shift = np.bincount(runs, weights=residuals * weights) / np.bincount(runs, weights=weights * weights)
+    out: Array = residuals - weights * shift[runs]
+    return out
 
 
 def _single_threaded_blas() -> ContextManager[object]:
@@ -798,7 +883,9 @@ class _Problem:
     constraint penalties, and the forward-difference Jacobian.
 
     ``targets`` are (channel, weight per sample) pairs; the residual of a sample is (model - measured) x weight,
-    and a sample of weight 0 or whose measurement is not finite has none.
+    and a sample of weight 0 or whose measurement is not finite has none. ``runs`` gives, per target, the run of
+    each sample or None: a target with runs has its residuals taken less their least-squares constant per run,
+    the fit of a zero offset per run projected out (docs/fitting.md#offsets).
     """
 
     def __init__(
@@ -814,6 +901,7 @@ class _Problem:
         progress: Optional[ProgressCallback],
         iterations: int,
         nfev: int,
+        runs: Optional[Sequence[Optional[Array]]] = None,
     ) -> None:
         self.name = name
         self.tyre = tyre
@@ -827,6 +915,10 @@ class _Problem:
         self.rows = [np.flatnonzero((w != 0.0) & np.isfinite(data[channel])) for channel, w in targets]
         self.measured = [data[channel][rows] for (channel, _), rows in zip(targets, self.rows)]
         self.weights = [w[rows] for (_, w), rows in zip(targets, self.rows)]
+        self.runs = [
+            None if r is None else np.unique(r[rows], return_inverse=True)[1]
+            for r, rows in zip(runs or [None] * len(self.rows), self.rows)
+        ]
         self.constraints = constraints
         self.penalty = PENALTY_WEIGHT * math.sqrt(len(data))
         self.nfev = nfev
@@ -868,6 +960,7 @@ class _Problem:
         parts = [
             (outputs[c, rows] - m) * w for c, rows, m, w in zip(self.columns, self.rows, self.measured, self.weights)
         ]
+        parts = [p if g is None else _less_run_constants(p, w, g) for p, w, g in zip(parts, self.weights, self.runs)]
         r = np.concatenate(parts) if len(parts) > 1 else parts[0]
         r = np.where(np.isfinite(r), r, 10.0)
         if self.constraints:

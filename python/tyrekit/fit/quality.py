@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Callable, Dict, Iterator, List, Tuple
 import numpy as np
 
 from tyrekit.fit.condition import levels_text, sweep_kinds
+from tyrekit.fit.offsets import Offset
 from tyrekit.io.dataset import Array, Dataset, Dropped, LevelSet, Mask, Refused
 from tyrekit.io.units import CHANNELS
 
@@ -143,6 +144,12 @@ class FitReport:
     dropped: Tuple[Dropped, ...] = ()
     refused: Tuple[Refused, ...] = ()
     samples_read: int = 0
+    compared: Tuple[Tuple[str, Tuple[StageMetrics, ...]], ...] = ()
+    """Other tyres measured on the same samples as :attr:`summary`: (name, measures per kind of sweep and
+    channel), shown beside the fitted tyre's (``tyrekit fit --compare``)."""
+    offsets: Tuple[Offset, ...] = ()
+    """The zero offsets of the runs' transducers (docs/fitting.md#offsets); the measures are of the data less
+    those removed."""
 
     def metric(self, stage: str) -> StageMetrics:
         """The measures of a stage.
@@ -175,8 +182,16 @@ class FitReport:
         list of tuple of str
             A header, then one row per kind of sweep and channel.
         """
-        rows: List[Tuple[str, ...]] = [("sweeps", "channel", "samples", "RMS", "unit", "RMS/peak", "R^2")]
+        rows: List[Tuple[str, ...]] = [
+            ("sweeps", "channel", "samples", "RMS", "unit", "RMS/peak", "R^2")
+            + tuple(f"{label} {name}" for name, _ in self.compared for label in ("RMS", "R^2"))
+        ]
+        others = [{(m.stage, m.channel): m for m in measures} for _, measures in self.compared]
         for m in self.summary:
+            beside: Tuple[str, ...] = ()
+            for other in others:
+                o = other.get((m.stage, m.channel))
+                beside += (f"{o.rms:.4g}", f"{o.r2:.4f}") if o is not None else ("", "")
             rows.append(
                 (
                     m.stage,
@@ -187,16 +202,26 @@ class FitReport:
                     f"{m.rms_percent_of_peak:.2f} %",
                     f"{m.r2:.4f}",
                 )
+                + beside
             )
         return rows
 
     def lines(self) -> Iterator[str]:
         """The report as text lines: the summary on all samples, the table per stage, the worst blocks, each
         stage's fitted and kept parameters, the levels found, what was dropped and refused, then notes."""
+        skipped = [s for s in self.stages if s.skipped]
+        yield (
+            f"stages: {len(self.stages) - len(skipped)} of {len(self.stages)} fitted"
+            + (f"; not fitted: {', '.join(s.stage for s in skipped)}" if skipped else "")
+        )
         if self.summary:
             yield "fit on every fitted sample, per kind of sweep:"
-            for row in self.summary_rows():
-                yield f"  {row[0]:10} {row[1]:7} {row[2]:>8} {row[3]:>10} {row[4]:4} {row[5]:>9} {row[6]:>8}"
+            rows = self.summary_rows()
+            widths = [max(len(r[j]) for r in rows) for j in range(len(rows[0]))]
+            for row in rows:
+                yield "  " + " ".join(
+                    cell.ljust(w) if j in (0, 1, 4) else cell.rjust(w) for j, (cell, w) in enumerate(zip(row, widths))
+                )
             yield ""
         yield (
             f"{'stage':6} {'channel':7} {'samples':>8} {'RMS':>10} {'unit':4} {'RMS/peak':>9} {'R^2':>8} "
@@ -239,6 +264,8 @@ class FitReport:
                 yield f"dropped: {d.samples} samples {d.reason}"
         for r in self.refused:
             yield f"refused: {r}"
+        for o in self.offsets:
+            yield f"offset: {o}"
         for note in self.notes:
             yield f"note: {note}"
 

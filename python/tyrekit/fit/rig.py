@@ -26,12 +26,15 @@ of real rig files. Their statistics were measured on a real Calspan cornering + 
 * Tyre surface temperatures of 50-72 degC (a slow warm-up and the heat of the sliding power); the friction
   (LMUX, LMUY) follows the temperature, 0.4 % less per degC above 61 degC. Ambient about 25 degC, road
   about 30 degC, each with a small drift.
-* Noise of about 1 % of each channel's peak on FX, FY, MZ, MX, offsets on MX and MZ, load noise, scatter of
-  SA and IA, pressure and speed.
+* Noise of about 1 % of each channel's peak on FX, FY, MZ, MX, load noise, scatter of SA and IA, pressure and
+  speed. Each run's transducers carry zero offsets of their own (:data:`CORNERING_OFFSETS`,
+  :data:`DRIVE_BRAKE_OFFSETS`): on the real pair a regression of MX on (1, FY, FZ, IA FZ) gives intercepts of
+  about -12 and -66 N m.
 * SL is the Magic Formula kappa (from the effective rolling radius), SR = Omega R_L / V - 1 (from the loaded
   radius, so SR - SL is about -0.01 where F_x = 0), N the wheel spin Omega = V (1 + kappa) / R_e, RE = V /
   Omega. On the cornering run the wheel speed is blanked: N is about 0 (a noisy, quantised dead channel),
-  SR = -1, RE is garbage (|RE| of kilometres, either sign); SL and RL stay valid.
+  SR = -1, RE is garbage (|RE| of kilometres, either sign), and SL is exactly -0 on every sample (the wheel rolls
+  freely, and the rig writes its slip ratio as such); RL stays valid.
 """
 
 from __future__ import annotations
@@ -98,8 +101,11 @@ MIN_PEAK = {"FX": 1000.0, "FY": 1000.0, "MX": 50.0, "MZ": 50.0}
 """The least peak [N, N m] the noise of each channel is scaled to (F_x of a cornering run has none)."""
 LOAD_NOISE = 0.004
 """Standard deviation of the load's noise as a fraction of the nominal load [-]."""
-OFFSETS = {"MX": 1.5, "MZ": -0.8}
-"""Offsets of the recorded moments [N m]."""
+CORNERING_OFFSETS = {"MX": -10.0, "MZ": -0.8}
+"""Zero offsets of the cornering run's recorded moments [N m]."""
+DRIVE_BRAKE_OFFSETS = {"MX": -70.0, "MZ": -0.8}
+"""Zero offsets of the drive/brake run's recorded moments [N m]: its M_x zero 60 N m from the cornering run's, so
+that the regression of the real pair (module docstring) finds intercepts about 50 N m apart, as it does there."""
 SCATTER = {"SA": 0.05, "IA": 0.08, "P": 0.3, "RL": 0.02, "SL": 5e-4, "TST": 0.2, "RST": 0.1, "AMBTMP": 0.05}
 """Standard deviations of the scatter of recorded channels, in their TTC units (TST: each tyre temperature)."""
 SPEED_NOISE = 1e-3
@@ -156,7 +162,9 @@ class Protocol:
     load_swing: float
     """Amplitude of the load's wander with the swept force, a fraction of the nominal load [-]."""
     spin: bool
-    """Whether the wheel speed is recorded (False: N, SR and RE blanked)."""
+    """Whether the wheel speed is recorded (False: N, SR and RE blanked, SL written as -0)."""
+    offsets: Dict[str, float]
+    """Zero offsets of the run's recorded channels, in their TTC units (SAE axes)."""
 
 
 CORNERING = Protocol(
@@ -169,6 +177,7 @@ CORNERING = Protocol(
     0.0,
     LOAD_SWING_CORNERING,
     False,
+    CORNERING_OFFSETS,
 )
 """The cornering run."""
 DRIVE_BRAKE = Protocol(
@@ -185,6 +194,7 @@ DRIVE_BRAKE = Protocol(
     DRIVE_BRAKE_JITTER,
     LOAD_SWING_DRIVE_BRAKE,
     True,
+    DRIVE_BRAKE_OFFSETS,
 )
 """The drive/brake run."""
 
@@ -344,7 +354,7 @@ def _record(
         np.maximum.at(peak, schedule.block, np.abs(out[swept]))
         fz = schedule.fz * (1.0 - protocol.load_swing * out[swept] / peak[schedule.block] + load_noise)
         out = forces(fz, factor)
-    columns = _channels(schedule, fz, out, surface, protocol.spin, noise, rng)
+    columns = _channels(schedule, fz, out, surface, protocol, noise, rng)
     return TtcRun(columns, dict(TTC_UNITS), tireid or size_tireid(tyre), protocol.testid)
 
 
@@ -440,7 +450,7 @@ def _channels(
     fz: Array,
     out: Dict[str, Array],
     surface: Array,
-    spin: bool,
+    protocol: Protocol,
     noise: float,
     rng: np.random.Generator,
 ) -> Dict[str, Array]:
@@ -452,18 +462,19 @@ def _channels(
 
     def noisy(key: str, clean: Array) -> Array:
         peak = max(float(np.max(np.abs(clean))), MIN_PEAK[key])
-        return clean + noise * peak * rng.standard_normal(n) + OFFSETS.get(key, 0.0)
+        return clean + noise * peak * rng.standard_normal(n) + protocol.offsets.get(key, 0.0)
 
     v = schedule.vx * (1.0 + SPEED_NOISE * rng.standard_normal(n))
     rl = out["rl"] * 100.0 + scatter("RL")
     sl = schedule.sl + scatter("SL")
-    if spin:
+    if protocol.spin:
         omega = schedule.vx * (1.0 + sl) / out["re"]
         sr = omega * rl / 100.0 / v - 1.0
     else:
         deviation, quantum = BLANK_SPIN
         omega = (np.floor(deviation * rng.standard_normal(n) / quantum) + 0.5) * quantum * math.pi / 30.0
         sr = np.full(n, -1.0)
+        sl = np.full(n, -0.0)
     fx, fy, mx, mz = noisy("FX", out["fx"]), noisy("FY", -out["fy"]), noisy("MX", out["mx"]), noisy("MZ", -out["mz"])
     sides = {"TSTI": 1.0, "TSTC": 0.0, "TSTO": -1.0}
     tst = {k: surface + side * CAMBER_SPREAD * schedule.ia + scatter("TST") for k, side in sides.items()}

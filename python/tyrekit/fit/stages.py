@@ -31,7 +31,8 @@ class Stage:
     channel: str
     """Measured Dataset channel the residuals compare ("fx", "fy", "mz", "mx", "my")."""
     domain: str
-    """Samples used: "pure_long" (alpha ~ 0), "pure_lat" (kappa ~ 0), "combined" (both slips), "all"."""
+    """Samples used: "pure_long" (alpha ~ 0), "pure_lat" (kappa ~ 0), "combined" (both slips), "lateral" (the
+    side-slip sweeps, or all samples without any), "all" (:func:`tyrekit.fit.condition.domain_mask`)."""
     slip: str
     """Slip channel plotted on the horizontal axis of the stage's figures ("kappa" or "alpha")."""
     parameters: Tuple[str, ...]
@@ -109,13 +110,14 @@ STAGES: Tuple[Stage, ...] = (
         "mx",
         "Mx, overturning couple",
         "mx",
-        "all",
+        "lateral",
         "alpha",
         _keys("QSX", "1 2 3 4 5 6 7 8 9 10 11 12 13 14") + ("PPMX1",),
     ),
     Stage("my", "My, rolling resistance", "my", "all", "kappa", _keys("QSY", "1 2 3 4 5 6 7 8")),
 )
-"""Every stage, in fitting order. Mx fits every term of (4.E69), in the passes of :data:`PASSES`."""
+"""Every stage, in fitting order. Mx fits every term of (4.E69), in the passes of :data:`PASSES`, on the side-slip
+sweeps (docs/fitting.md#mx)."""
 
 
 def _residual_slope_ratio(p: Mapping[str, float]) -> float:

@@ -14,7 +14,7 @@ every refusal is a :class:`DataError` naming the file (docs/inputs-and-limits.md
 from __future__ import annotations
 
 from tyrekit.io.dataset import Dataset, Dropped, LevelSet, Refused, implausible
-from tyrekit.io.errors import DataError, DecodingWarning
+from tyrekit.io.errors import DataError, DataWarning, DecodingWarning
 from tyrekit.io.measurements import READERS, ColumnMap, parse_csv, read_csv, read_many, read_measurements
 from tyrekit.io.points import INPUTS, parse_points, read_points
 from tyrekit.io.table import Table, parse_table, read_table
@@ -38,6 +38,7 @@ __all__ = [
     "CHANNELS",
     "ColumnMap",
     "DataError",
+    "DataWarning",
     "DecodingWarning",
     "Dataset",
     "Dropped",

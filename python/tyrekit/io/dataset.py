@@ -9,13 +9,14 @@ Channels no rolling tyre can have measured are refused (:func:`implausible`, :fu
 from __future__ import annotations
 
 import os
+import warnings
 from dataclasses import dataclass, field, replace
 from typing import Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
 
-from tyrekit.io.errors import DataError
+from tyrekit.io.errors import DataError, DataWarning
 
 Array = npt.NDArray[np.float64]
 Mask = npt.NDArray[np.bool_]
@@ -189,11 +190,15 @@ class Dataset:
 
     @classmethod
     def concat(cls, datasets: Sequence[Dataset]) -> Dataset:
-        """The samples of every dataset, one after the other, with the channels all of them have.
+        """The samples of every dataset, one after the other, with every channel any of them has.
 
         Time ``t`` is made continuous (each dataset's time offset to follow the previous one, after a gap of one
         second), so time windows of conditioning keep working on the joined data; the channel ``file`` holds the
-        index of the dataset each sample came from.
+        index of the dataset each sample came from. A channel that some datasets lack is kept
+        (docs/fitting.md#joins): where its value is known it is filled in with a note (kappa = 0 in a run whose
+        wheel rolled freely, :func:`longitudinal_force_ratio`), else it is NaN in those datasets' samples, and a
+        :class:`tyrekit.io.DataWarning` (for a channel of :data:`MODEL_CHANNELS`; a note for the others) names
+        each dataset and channel.
 
         Parameters
         ----------
@@ -212,23 +217,34 @@ class Dataset:
         """
         if not datasets:
             raise DataError("no datasets to join")
-        common = [k for k in datasets[0].names if all(k in d for d in datasets) and k != "file"]
-        parts: Dict[str, List[Array]] = {k: [] for k in common}
-        offset = 0.0
-        for d in datasets:
-            for k in common:
-                values = d[k]
-                if k == "t" and len(values):
-                    values = values - values[0] + offset
-                parts[k].append(values)
-            if "t" in common and len(d):
-                offset = parts["t"][-1][-1] + 1.0
+        names = list(dict.fromkeys(k for d in datasets for k in d.names if k != "file"))
+        parts: Dict[str, List[Array]] = {k: [] for k in names}
         notes: Tuple[str, ...] = ()
         for d in datasets:
             notes += d.notes
-        dropped = sorted({k for d in datasets for k in d.names} - set(common) - {"file"})
-        if dropped:
-            notes += (f"channels not in every file were left out: {', '.join(dropped)}",)
+        offset = 0.0
+        for d in datasets:
+            for k in names:
+                if k in d:
+                    values = d[k]
+                    if k == "t" and len(values):
+                        values = values - values[0] + offset
+                elif k == "kappa" and longitudinal_force_ratio(d.channels) <= FREE_ROLLING_FX:
+                    values = np.zeros(len(d))
+                    notes += (
+                        f"{d.source}: no slip ratio; kappa = 0 filled in, |F_x| / F_z "
+                        f"({longitudinal_force_ratio(d.channels):.3g}, 95th percentile) says the wheel rolled freely",
+                    )
+                else:
+                    values = np.full(len(d), np.nan)
+                    text = f"{d.source}: has no channel {k}, which other files of the join have: NaN in its samples"
+                    if k in MODEL_CHANNELS:
+                        warnings.warn(text, DataWarning, stacklevel=2)
+                    else:
+                        notes += (text,)
+                parts[k].append(values)
+            if "t" in names and len(d):
+                offset = parts["t"][-1][-1] + 1.0
         joined = {k: np.concatenate(v) for k, v in parts.items()}
         joined["file"] = np.concatenate([np.full(len(d), float(i)) for i, d in enumerate(datasets)])
         ids = [d.tyre_id for d in datasets if d.tyre_id]
@@ -241,6 +257,8 @@ class Dataset:
         )
 
 
+MODEL_CHANNELS = ("fz", "kappa", "alpha", "gamma", "vx", "p", "fx", "fy", "mz", "mx", "my")
+"""The channels the Magic Formula takes or gives: a join warns of a file without one of them."""
 ROLLING_SPEED = 2.0
 """Samples at least this fast [m/s] are the rolling samples that :func:`implausible` judges."""
 RADIUS_RANGE = (0.1, 2.0)
@@ -251,16 +269,22 @@ VARYING = ("omega", "kappa", "rl", "re", "fx", "fy", "mz", "mx", "my")
 """Channels that vary whenever a rig measures them: constant, they were blanked."""
 MIN_CONSTANT_SAMPLES = 100
 """Samples a channel needs before :func:`implausible` calls it constant (blanked) rather than just steady."""
+FREE_ROLLING_FX = 0.15
+"""The largest 95th percentile of |F_x| / F_z of a free-rolling run, whose slip ratio of exactly 0 is data; a
+real cornering run of a Formula Student tyre reaches 0.04 (rolling resistance, the rig's offset, the drag of the
+side force at large slip angles), a drive/brake run 1.5."""
 
 
-def implausible(channel: str, values: Array, vx: Optional[Array]) -> str:
+def implausible(channel: str, values: Array, channels: Mapping[str, Array]) -> str:
     """Why values of a channel cannot have been measured on a rolling tyre, or "".
 
     Refused: a channel that is mostly not finite; one of :data:`VARYING` that is constant over at least
-    :data:`MIN_CONSTANT_SAMPLES` samples; a radius outside :data:`RADIUS_RANGE`, a slip ratio with |kappa| >= 0.9
-    (a wheel locked or stopped: -1 is what a rig writes when its wheel-speed channel is blanked) or a wheel speed
-    giving V_x / Omega outside :data:`RADIUS_RANGE`, each on more than :data:`IMPLAUSIBLE_FRACTION` of the rolling
-    samples (V_x >= :data:`ROLLING_SPEED`). Why: docs/fitting.md#refused-channels.
+    :data:`MIN_CONSTANT_SAMPLES` samples, but a slip ratio of exactly 0 where the longitudinal force says the
+    wheel rolled freely (:data:`FREE_ROLLING_FX`: a cornering run's slip is 0 by design, which is data); a radius
+    outside :data:`RADIUS_RANGE`, a slip ratio with |kappa| >= 0.9 (a wheel locked or stopped: -1 is what a rig
+    writes when its wheel-speed channel is blanked) or a wheel speed giving V_x / Omega outside
+    :data:`RADIUS_RANGE`, each on more than :data:`IMPLAUSIBLE_FRACTION` of the rolling samples (V_x >=
+    :data:`ROLLING_SPEED`). Why: docs/fitting.md#refused-channels.
 
     Parameters
     ----------
@@ -268,8 +292,9 @@ def implausible(channel: str, values: Array, vx: Optional[Array]) -> str:
         The Dataset channel.
     values : numpy.ndarray
         Its values [SI].
-    vx : numpy.ndarray or None
-        The forward speed of each sample [m/s], if measured.
+    channels : Mapping[str, numpy.ndarray]
+        The file's other channels [SI]: the forward speed ``vx`` says which samples roll, ``fx`` and ``fz`` whether
+        a slip ratio of 0 is free rolling.
 
     Returns
     -------
@@ -281,8 +306,14 @@ def implausible(channel: str, values: Array, vx: Optional[Array]) -> str:
         return "no samples"
     if finite.mean() < 0.5:
         return f"{100 * (1 - finite.mean()):.0f} % of the samples are not finite"
+    vx = channels.get("vx")
     if channel in VARYING and finite.sum() >= MIN_CONSTANT_SAMPLES and np.ptp(values[finite]) == 0:
-        return f"constant at {values[finite][0]:.6g}"
+        constant = float(values[finite][0])
+        if channel != "kappa" or constant != 0.0:
+            return f"constant at {constant:.6g}"
+        ratio = longitudinal_force_ratio(channels)
+        if ratio > FREE_ROLLING_FX:
+            return f"constant at 0 while |F_x| / F_z reaches {ratio:.3g} (95th percentile): not a free-rolling wheel"
     rolling = finite & (np.abs(vx) >= ROLLING_SPEED) if vx is not None else finite
     if not rolling.any():
         return ""
@@ -304,6 +335,30 @@ def implausible(channel: str, values: Array, vx: Optional[Array]) -> str:
     return f"{100 * bad.mean():.0f} % of the rolling samples {what}; 0.5..99.5 % range {low:.4g} .. {high:.4g}"
 
 
+def longitudinal_force_ratio(channels: Mapping[str, Array]) -> float:
+    """The 95th percentile of |F_x| / F_z over the loaded samples (F_z above a tenth of its 99th percentile): how
+    far from free rolling a run's wheel was; 0 without both channels.
+
+    Parameters
+    ----------
+    channels : Mapping[str, numpy.ndarray]
+        A file's channels [SI].
+
+    Returns
+    -------
+    float
+        The ratio [-].
+    """
+    if "fx" not in channels or "fz" not in channels:
+        return 0.0
+    fx, fz = channels["fx"], channels["fz"]
+    ok = np.isfinite(fx) & np.isfinite(fz) & (fz > 0)
+    if not ok.any():
+        return 0.0
+    loaded = ok & (fz > 0.1 * np.percentile(fz[ok], 99))
+    return float(np.percentile(np.abs(fx[loaded]) / fz[loaded], 95)) if loaded.any() else 0.0
+
+
 def screen(source: str, out: Dict[str, Array], names: Mapping[str, str]) -> Tuple[Refused, ...]:
     """Remove every channel :func:`implausible` refuses.
 
@@ -321,10 +376,10 @@ def screen(source: str, out: Dict[str, Array], names: Mapping[str, str]) -> Tupl
     tuple of Refused
         What was refused.
     """
-    vx = out.get("vx")
+    context = dict(out)
     refused = []
     for channel in list(out):
-        why = implausible(channel, out[channel], vx)
+        why = implausible(channel, out[channel], context)
         if why:
             refused.append(Refused(source, names.get(channel, channel), why))
             del out[channel]

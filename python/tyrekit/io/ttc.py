@@ -138,7 +138,7 @@ def _from_ttc(
     slips = {k: converted.pop("kappa_" + k) for k in SLIP_CHANNELS if "kappa_" + k in converted}
     refused = list(screen(source, converted, names))
     for name, values in list(slips.items()):
-        why = implausible("kappa", values, converted.get("vx"))
+        why = implausible("kappa", values, converted)
         if why:
             refused.append(Refused(source, name, why))
             del slips[name]
@@ -149,7 +149,7 @@ def _from_ttc(
         why = "refused" if slip in columns else "absent"
         notes += (
             f"{source}: slip channel {slip} {why}, "
-            + (f"kappa read from {chosen}" if chosen else "no other slip ratio: kappa taken as 0"),
+            + (f"kappa read from {chosen}" if chosen else "no other slip ratio: no kappa"),
         )
     if chosen:
         converted["kappa"] = slips[chosen]
