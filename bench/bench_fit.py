@@ -2,6 +2,7 @@
 
 Run: python bench/bench_fit.py [--tir FILE] [--rate HZ] [--max-samples N]
      python bench/bench_fit.py --rig [--tir FILE]
+     python bench/bench_fit.py --files cornering.mat drivebrake.mat [--compare published.tir]
 
 Default: generates a cornering run (slip-angle sweeps at 3 loads x 3 cambers x 3 pressures) and a drive/brake
 run (slip-ratio sweeps at 3 loads x 2 cambers x 3 pressures x 3 slip angles) from the tyre, with noise of 1 % of
@@ -9,6 +10,10 @@ each peak and a slow drift; conditions the joined data and fits every stage from
 ``--rig``: writes the full-size rig-like cornering and drive/brake pair of :mod:`tyrekit.fit.rig` (about 135k
 samples, TTC .mat files) from the tyre (default: a 16x7.5-10 Formula Student tyre) and times what
 ``tyrekit fit`` does with them: reading, conditioning and the whole fit (the issue's budget: 120 s).
+``--files``: times ``tyrekit fit`` on measurement files you have (a real Calspan pair: the de-identified
+cornering and drive/brake runs of the repository teasit/magic-formula-tyre-library, doc/examples/ttc, which
+the TTC licence keeps out of this repository); the budget for that pair is 60 s (docs/fitting.md#real-pair).
+``--compare`` measures a .tir beside the fit on the same samples.
 Prints the sample counts, the wall time and cost of each stage, the total, and the report table.
 """
 
@@ -20,7 +25,7 @@ import tempfile
 import time
 import warnings
 from pathlib import Path
-from typing import Optional
+from typing import List, Optional
 
 import numpy as np
 
@@ -73,6 +78,17 @@ def rig(tir: Optional[str]) -> None:
         )
 
 
+def files(paths: List[str], compare: List[str]) -> None:
+    """Time reading, conditioning and fitting ``paths`` as ``tyrekit fit`` does, then measure ``compare``."""
+    clock, cpu = time.perf_counter(), time.process_time()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", fit.DataWarning)
+        result = fit.fit_files(paths)
+    total, cpu = time.perf_counter() - clock, time.process_time() - cpu
+    result = fit.compare(result, {Path(p).name: tyrekit.read_tir(p) for p in compare})
+    report(result, total, f"read, condition and fit; {cpu:.2f} s of CPU")
+
+
 def report(result: fit.FitResult, total: float, what: str) -> None:
     """Print the stage table, the total and the report's summary."""
     print(f"{'stage':7} {'samples':>8} {'used':>6} {'params':>6} {'iter':>5} {'evals':>6} {'seconds':>8}")
@@ -92,7 +108,12 @@ def main() -> None:
         "--max-samples", type=int, default=MAX_SAMPLES, help=f"samples per stage fit (default {MAX_SAMPLES})"
     )
     parser.add_argument("--rig", action="store_true", help="the rig-like Calspan pair instead")
+    parser.add_argument("--files", nargs="+", metavar="FILE", help="measurement files to fit instead")
+    parser.add_argument("--compare", nargs="*", default=[], metavar="TIR", help="with --files: .tir to measure too")
     args = parser.parse_args()
+    if args.files:
+        files(args.files, args.compare)
+        return
     if args.rig:
         rig(args.tir)
         return

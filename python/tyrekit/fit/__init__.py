@@ -27,7 +27,7 @@ from tyrekit.fit.condition import (
     free_rolling,
     label,
 )
-from tyrekit.fit.fitter import FitError, FitResult, Progress, StageOutcome, fit, fit_files, load_files
+from tyrekit.fit.fitter import FitError, FitResult, Progress, StageOutcome, compare, fit, fit_files, load_files
 from tyrekit.fit.many import ManifestError, Programme, TyreOutcome, fit_many, read_manifest
 from tyrekit.fit.quality import FitReport, StageMetrics
 from tyrekit.fit.rig import rig_cornering, rig_drive_brake
@@ -71,6 +71,7 @@ __all__ = [
     "TtcRun",
     "TyreOutcome",
     "bin_average",
+    "compare",
     "compensate_drift",
     "condition",
     "find_levels",
