@@ -154,6 +154,11 @@ def write_pdf(result: FitResult, path: PathLike) -> None:
         facts = [f"{report.samples_read or len(result.data)} samples read, {len(result.data)} fitted"]
         facts += [f"refused: {r.channel} of {os.path.basename(r.source)}: {r.reason}" for r in report.refused]
         facts += [f"dropped: {d.samples} samples {d.reason}" for d in report.dropped if d.samples]
+        facts += [
+            f"zero offset of {o.channel} in {os.path.basename(o.source)}: {o.value:+.4g} {CHANNELS[o.channel][0]} "
+            + ("removed" if o.removed else "measured, left in the data")
+            for o in report.offsets
+        ]
         page.text(0.05, 0.90, "\n".join(f[:150] for f in facts[:12]), fontsize=8.5, va="top")
         rows = report.summary_rows()
         if len(rows) > 1:
@@ -162,7 +167,7 @@ def write_pdf(result: FitResult, path: PathLike) -> None:
             ax.set_title("model against measurement on every fitted sample", fontsize=11, loc="left")
             table = ax.table(
                 cellText=[list(r) for r in rows[1:]],
-                colLabels=list(rows[0]),
+                colLabels=[label.replace(" ", "\n", 1) if j >= 7 else label for j, label in enumerate(rows[0])],
                 loc="upper left",
                 cellLoc="right",
                 colLoc="right",
@@ -170,6 +175,9 @@ def write_pdf(result: FitResult, path: PathLike) -> None:
             table.auto_set_font_size(False)
             table.set_fontsize(10)
             table.scale(1.0, 1.6)
+            if report.compared:
+                for j in range(len(rows[0])):
+                    table[0, j].set_height(1.8 * table[0, j].get_height())
         pdf.savefig(page)
         text = [line.replace("\t", " ") for line in report.to_text().splitlines()]
         for start in range(0, max(len(text), 1), TEXT_LINES):
