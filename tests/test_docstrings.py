@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import importlib
 import inspect
-import warnings
 from typing import Any, Iterator, List, Tuple
 
 import pytest
@@ -22,16 +21,13 @@ from test_imports import MODULES
 
 validate = pytest.importorskip("numpydoc.validate")
 
-DEPRECATED = {"tyrekit.plot", "tyrekit.figures", "tyrekit.fit.data", "tyrekit.fit.report"}
 CHECKS = ("GL08", "PR01", "PR02", "RT01")
 OPTIONAL = ("matplotlib", "scipy", "h5py")
 
 
 def public_modules() -> List[str]:
     return sorted(
-        name
-        for name in MODULES
-        if name not in DEPRECATED and name != "tyrekit.__main__" and not any(p.startswith("_") for p in name.split("."))
+        name for name in MODULES if name != "tyrekit.__main__" and not any(p.startswith("_") for p in name.split("."))
     )
 
 
@@ -60,9 +56,7 @@ def test_there_are_public_functions_to_check() -> None:
 @pytest.mark.parametrize("module", public_modules())
 def test_every_public_function_documents_its_parameters_and_returns(module: str) -> None:
     try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", DeprecationWarning)
-            loaded = importlib.import_module(module)
+        loaded = importlib.import_module(module)
     except ImportError as e:
         if any(d in str(e) for d in OPTIONAL):
             pytest.skip(str(e))

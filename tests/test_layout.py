@@ -1,4 +1,4 @@
-"""The package layout: old module paths still work and warn; the public names stay where they were."""
+"""The package layout: no old module path is kept; the public names stay where they are."""
 
 from __future__ import annotations
 
@@ -10,38 +10,25 @@ import pytest
 import tyrekit
 from tyrekit import fit
 
-MOVED_MODULES = [
-    ("tyrekit.plot", "tyrekit.views.plot", "fy_alpha"),
-    ("tyrekit.figures", "tyrekit.views.key_figures", "key_figures"),
-    ("tyrekit.fit.data", "tyrekit.io", "read_ttc_dat"),
-    ("tyrekit.fit.report", "tyrekit.fit.quality", "FitReport"),
-]
+REMOVED_MODULES = ["tyrekit.plot", "tyrekit.figures", "tyrekit.fit.data", "tyrekit.fit.report"]
+"""Old module paths, removed before any release (tyrekit.views.plot, tyrekit.views.key_figures, tyrekit.io,
+tyrekit.fit.quality and tyrekit.views.fit_report hold what they re-exported)."""
 
 
-@pytest.mark.parametrize(("old", "new", "name"), MOVED_MODULES)
-def test_a_moved_module_warns_and_re_exports(old: str, new: str, name: str) -> None:
-    pytest.importorskip("matplotlib")
-    code = (
-        f"import warnings, importlib; warnings.simplefilter('error'); import {new}\n"
-        f"try:\n    import {old}\nexcept DeprecationWarning as e:\n    print(e)\n"
-        f"warnings.simplefilter('ignore'); old = importlib.import_module({old!r})\n"
-        f"print(getattr(old, {name!r}) is getattr(importlib.import_module({new!r}), {name!r}))"
-    )
+@pytest.mark.parametrize("old", REMOVED_MODULES)
+def test_no_old_module_path_is_kept(old: str) -> None:
+    code = f"import importlib.util; print(importlib.util.find_spec({old!r}) is None)"
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
-    assert result.returncode == 0, result.stderr
-    message, same = result.stdout.strip().splitlines()
-    assert f"{old} is deprecated: use {new}" in message and same == "True"
+    assert result.returncode == 0 and result.stdout.strip() == "True", result.stderr
 
 
 @pytest.mark.parametrize("name", ["figures", "write_pdf"])
-def test_the_report_drawing_moved_to_views(name: str) -> None:
+def test_the_report_drawing_is_in_views_only(name: str) -> None:
     from tyrekit.views import fit_report
 
-    with pytest.warns(DeprecationWarning, match=f"tyrekit.fit.{name} is deprecated: use tyrekit.views.fit_report"):
-        moved = getattr(fit, name)
-    assert moved is getattr(fit_report, name)
+    assert callable(getattr(fit_report, name))
     with pytest.raises(AttributeError):
-        fit.no_such_name  # noqa: B018
+        getattr(fit, name)
 
 
 def test_the_public_names_stay() -> None:

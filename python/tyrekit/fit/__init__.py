@@ -15,9 +15,6 @@ Needs the optional dependencies scipy and matplotlib (and h5py for MAT v7.3 file
 
 from __future__ import annotations
 
-import warnings
-from typing import Any
-
 from tyrekit.fit.condition import (
     Tolerances,
     bin_average,
@@ -94,16 +91,3 @@ __all__ = [
     "write_ttc_dat",
     "write_ttc_mat",
 ]
-
-_MOVED = {"figures": "tyrekit.views.fit_report", "write_pdf": "tyrekit.views.fit_report"}
-"""Names that were here, and the module they moved to (they still work, with a DeprecationWarning)."""
-
-
-def __getattr__(name: str) -> Any:
-    """The deprecated names of :data:`_MOVED`, from their new module."""
-    if name not in _MOVED:
-        raise AttributeError(f"module 'tyrekit.fit' has no attribute {name!r}")
-    warnings.warn(f"tyrekit.fit.{name} is deprecated: use {_MOVED[name]}.{name}", DeprecationWarning, stacklevel=2)
-    from tyrekit.views import fit_report
-
-    return getattr(fit_report, name)
