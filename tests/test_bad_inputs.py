@@ -24,7 +24,7 @@ from conftest import BOOK_APP3, MF61, ROOT
 from test_fit_data import TYDEX
 from tyrekit import io as tio
 from tyrekit.cli.main import main
-from tyrekit.fit.many import ManifestError, read_manifest
+from tyrekit.programme import ManifestError, read_manifest
 
 hypothesis = pytest.importorskip("hypothesis")
 from hypothesis import HealthCheck, given, settings  # noqa: E402

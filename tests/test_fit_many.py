@@ -1,4 +1,4 @@
-"""``tyrekit fit-many`` and :func:`tyrekit.fit.fit_many` on a Dask cluster of two workers on 127.0.0.1.
+"""``tyrekit fit-many`` and :func:`tyrekit.programme.fit_many` on a Dask cluster of two workers on 127.0.0.1.
 
 Three rig-like Formula Student tyres of different friction (:mod:`tyrekit.fit.rig`), one of whose drive/brake
 files is cut short: the two good tyres' fitted files must equal, byte for byte, what ``tyrekit fit`` writes for
@@ -21,7 +21,7 @@ distributed = pytest.importorskip("distributed")
 from test_cli import run  # noqa: E402
 from test_fit_rig import fs_tyre  # noqa: E402
 from tyrekit import fit  # noqa: E402
-from tyrekit.fit.many import SUMMARY_FIGURES, read_manifest, summary_header  # noqa: E402
+from tyrekit.programme import SUMMARY_FIGURES, fit_many, read_manifest, summary_header  # noqa: E402
 
 SCALE = 0.05
 FRICTION = {"soft": 1.1, "hard": 0.9, "broken": 1.0}
@@ -136,7 +136,7 @@ def test_local_cluster_gives_the_same_files_and_reruns_skip(programme: Path) -> 
 
 def test_api_with_a_mapping(programme: Path, tmp_path: Path) -> None:
     data = programme / "data"
-    result = fit.fit_many(
+    result = fit_many(
         {"hard": [data / "hard_cornering.mat", data / "hard_drive.dat"]},
         tmp_path,
         workers=1,

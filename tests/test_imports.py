@@ -119,3 +119,16 @@ def test_every_module_imports_first_in_a_fresh_interpreter(name: str) -> None:
     if missing:
         pytest.skip(f"{name} needs {missing[0]}")
     assert result.returncode == 0, result.stderr
+
+
+def test_fitting_does_not_import_the_views() -> None:
+    """The views draw fits (tyrekit.views.fit_report imports tyrekit.fit), so no arrow goes from fit up to
+    views; tyrekit.programme, which uses both, stands above them."""
+    upward = [
+        f"{name} -> {target}"
+        for name, path in MODULES.items()
+        if name.startswith("tyrekit.fit")
+        for target in edges(name, path)
+        if target.startswith("tyrekit.views")
+    ]
+    assert not upward, "\n".join(upward)

@@ -11,7 +11,7 @@ from tyrekit.cli.common import PROG, Commands, UserError
 from tyrekit.cli.fit import add_fit_options, fit_settings
 
 if TYPE_CHECKING:
-    from tyrekit.fit.many import TyreOutcome
+    from tyrekit.programme import TyreOutcome
 
 EPILOG = """\
 manifest: a CSV file with a header and the columns
@@ -85,7 +85,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         from distributed import Client
 
-        from tyrekit.fit.many import fit_many, read_manifest
+        from tyrekit.programme import fit_many, read_manifest
     except ImportError as e:
         raise UserError(
             f"tyrekit fit-many needs scipy and dask.distributed: python -m pip install 'tyrekit[fit,dask]' ({e})"

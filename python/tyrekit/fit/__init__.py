@@ -25,7 +25,6 @@ from tyrekit.fit.condition import (
     label,
 )
 from tyrekit.fit.fitter import FitError, FitResult, Progress, StageOutcome, compare, fit, fit_files, load_files
-from tyrekit.fit.many import ManifestError, Programme, TyreOutcome, fit_many, read_manifest
 from tyrekit.fit.quality import FitReport, StageMetrics
 from tyrekit.fit.rig import rig_cornering, rig_drive_brake
 from tyrekit.fit.stages import BOUNDS, CONSTRAINTS, STAGE_NAMES, STAGES, Stage
@@ -56,8 +55,6 @@ __all__ = [
     "FitError",
     "FitReport",
     "FitResult",
-    "ManifestError",
-    "Programme",
     "Progress",
     "STAGES",
     "STAGE_NAMES",
@@ -66,7 +63,6 @@ __all__ = [
     "StageOutcome",
     "Tolerances",
     "TtcRun",
-    "TyreOutcome",
     "bin_average",
     "compare",
     "compensate_drift",
@@ -74,12 +70,10 @@ __all__ = [
     "find_levels",
     "fit",
     "fit_files",
-    "fit_many",
     "free_rolling",
     "label",
     "load_files",
     "read_csv",
-    "read_manifest",
     "read_many",
     "read_measurements",
     "read_ttc_dat",

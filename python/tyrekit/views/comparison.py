@@ -1,6 +1,6 @@
 """A comparison page of several tyres: their key figures side by side and their curves overlaid at one load.
 
-Needs matplotlib. Used by :func:`tyrekit.fit.fit_many` for a test programme; works for any labelled tyres:
+Needs matplotlib. Used by :func:`tyrekit.programme.fit_many` for a test programme; works for any labelled tyres:
 
 >>> from tyrekit.views.comparison import comparison_page                          # doctest: +SKIP
 >>> comparison_page([("A", a), ("B", b)]).savefig("comparison.pdf")         # doctest: +SKIP

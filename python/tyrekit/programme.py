@@ -1,8 +1,11 @@
 """Fitting a whole test programme: many tyres, each from its own measurement files, one Dask task per tyre.
 
->>> from tyrekit import fit                                                    # doctest: +SKIP
->>> programme = fit.fit_many("manifest.csv", "fitted")                          # a local cluster  # doctest: +SKIP
->>> programme = fit.fit_many({"A": ["a1.dat", "a2.dat"]}, "fitted", client=c)   # an existing one  # doctest: +SKIP
+>>> from tyrekit.programme import fit_many                                     # doctest: +SKIP
+>>> programme = fit_many("manifest.csv", "fitted")                              # a local cluster  # doctest: +SKIP
+>>> programme = fit_many({"A": ["a1.dat", "a2.dat"]}, "fitted", client=c)       # an existing one  # doctest: +SKIP
+
+The module stands above :mod:`tyrekit.fit` and :mod:`tyrekit.views`: it fits with the one and draws the
+reports and the comparison with the other.
 
 A manifest is a CSV file with the columns ``tyre`` and ``path`` (one row per measurement file; the files of one
 tyre are fitted together; paths relative to the manifest's folder) and optionally ``start`` (a ``.tir`` to start
