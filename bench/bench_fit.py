@@ -7,7 +7,7 @@ Run: python bench/bench_fit.py [--tir FILE] [--rate HZ] [--max-samples N]
 Default: generates a cornering run (slip-angle sweeps at 3 loads x 3 cambers x 3 pressures) and a drive/brake
 run (slip-ratio sweeps at 3 loads x 2 cambers x 3 pressures x 3 slip angles) from the tyre, with noise of 1 % of
 each peak and a slow drift; conditions the joined data and fits every stage from generic start values.
-``--rig``: writes the full-size rig-like cornering and drive/brake pair of :mod:`tyrekit.fit.rig` (about 135k
+``--rig``: writes the full-size rig-like cornering and drive/brake pair of :mod:`tyrekit.synthetic.rig` (about 135k
 samples, TTC .mat files) from the tyre (default: a 16x7.5-10 Formula Student tyre) and times what
 ``tyrekit fit`` does with them: reading, conditioning and the whole fit (the issue's budget: 120 s).
 ``--files``: times ``tyrekit fit`` on measurement files you have (a real Calspan pair: the de-identified
@@ -34,7 +34,7 @@ from tyrekit import fit
 from tyrekit.fit.fitter import MAX_SAMPLES
 from tyrekit.fit.fitter import fit as run_fit
 from tyrekit.fit.quality import summarise
-from tyrekit.fit.synthetic import synthetic_run
+from tyrekit.synthetic import rig_cornering, rig_drive_brake, synthetic_run  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
 from test_fit_rig import fs_tyre  # noqa: E402  (the Formula Student tyre of the rig tests, one definition)
@@ -47,8 +47,8 @@ def rig(tir: Optional[str]) -> None:
     truth = tyrekit.read_tir(tir) if tir else fs_tyre()
     with tempfile.TemporaryDirectory() as folder:
         files = [Path(folder) / "cornering.mat", Path(folder) / "drive_brake.mat"]
-        fit.write_ttc_mat(fit.rig_cornering(truth, seed=1), files[0])
-        fit.write_ttc_mat(fit.rig_drive_brake(truth, seed=2), files[1])
+        fit.write_ttc_mat(rig_cornering(truth, seed=1), files[0])
+        fit.write_ttc_mat(rig_drive_brake(truth, seed=2), files[1])
         clock, cpu = time.perf_counter(), time.process_time()
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", fit.DataWarning)

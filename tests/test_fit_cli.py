@@ -17,7 +17,7 @@ from ttc_files import write_ttc_dat  # noqa: E402
 from tyrekit import fit  # noqa: E402
 from tyrekit.fit.fitter import FitError, Progress  # noqa: E402
 from tyrekit.fit.fitter import fit as run_fit
-from tyrekit.fit.synthetic import synthetic_run  # noqa: E402
+from tyrekit.synthetic import synthetic_run  # noqa: E402
 
 
 def small_run() -> fit.Dataset:

@@ -14,8 +14,8 @@ import tyrekit
 from conftest import BOOK_APP3, MF61
 from tyrekit import fit
 from tyrekit.fit.fitter import fit as run_fit
-from tyrekit.fit.synthetic import synthetic_run
 from tyrekit.io import implausible
+from tyrekit.synthetic import synthetic_run
 
 TTC_NAMES = ["ET", "V", "N", "SA", "IA", "RL", "RE", "P", "FX", "FY", "FZ", "MX", "MZ", "SR", "SL", "AMBTMP"]
 TTC_UNITS = ["s", "kph", "rpm", "deg", "deg", "cm", "cm", "kPa", "N", "N", "N", "N-m", "N-m", "none", "none", "degC"]

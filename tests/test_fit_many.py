@@ -1,6 +1,6 @@
 """``tyrekit fit-many`` and :func:`tyrekit.programme.fit_many` on a Dask cluster of two workers on 127.0.0.1.
 
-Three rig-like Formula Student tyres of different friction (:mod:`tyrekit.fit.rig`), one of whose drive/brake
+Three rig-like Formula Student tyres of different friction (:mod:`tyrekit.synthetic.rig`), one of whose drive/brake
 files is cut short: the two good tyres' fitted files must equal, byte for byte, what ``tyrekit fit`` writes for
 them alone; the broken one is marked failed with its error; the same files come out without a scheduler
 (a local cluster); a rerun only evaluates the fitted tyres.
@@ -22,6 +22,7 @@ from test_cli import run  # noqa: E402
 from test_fit_rig import fs_tyre  # noqa: E402
 from tyrekit import fit  # noqa: E402
 from tyrekit.programme import SUMMARY_FIGURES, fit_many, read_manifest, summary_header  # noqa: E402
+from tyrekit.synthetic import rig_cornering, rig_drive_brake  # noqa: E402
 
 SCALE = 0.05
 FRICTION = {"soft": 1.1, "hard": 0.9, "broken": 1.0}
@@ -38,8 +39,8 @@ def programme(tmp_path_factory: pytest.TempPathFactory) -> Path:
         tyre.params["LMUY"] = friction
         corner, drive = folder / "data" / f"{name}_cornering.mat", folder / "data" / f"{name}_drive.dat"
         corner.parent.mkdir(exist_ok=True)
-        fit.write_ttc_mat(fit.rig_cornering(tyre, seed=10 + seed, scale=SCALE), corner)
-        fit.write_ttc_dat(fit.rig_drive_brake(tyre, seed=20 + seed, scale=SCALE), drive)
+        fit.write_ttc_mat(rig_cornering(tyre, seed=10 + seed, scale=SCALE), corner)
+        fit.write_ttc_dat(rig_drive_brake(tyre, seed=20 + seed, scale=SCALE), drive)
         if name == "broken":
             text = drive.read_text().splitlines()
             drive.write_text("\n".join(text[:2]) + "\n1.0 2.0\n")

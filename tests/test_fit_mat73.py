@@ -23,7 +23,7 @@ pytest.importorskip("scipy")
 h5py = pytest.importorskip("h5py")
 from ttc_files import ttc_columns, write_ttc_mat  # noqa: E402
 from tyrekit import fit  # noqa: E402
-from tyrekit.fit.synthetic import synthetic_run  # noqa: E402
+from tyrekit.synthetic import synthetic_run  # noqa: E402
 
 HEADER = "MATLAB 7.3 MAT-file, Platform: GLNXA64, Created on: Mon Mar  3 10:00:00 2025 HDF5 schema 1.00 ."
 """The header text MATLAB writes at the start of the userblock (116 bytes with its padding)."""

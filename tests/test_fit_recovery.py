@@ -19,7 +19,7 @@ from conftest import BOOK_APP3, MF61
 pytest.importorskip("scipy")
 from tyrekit import fit  # noqa: E402
 from tyrekit.fit.fitter import fit as run_fit  # noqa: E402
-from tyrekit.fit.synthetic import synthetic_run  # noqa: E402
+from tyrekit.synthetic import synthetic_run  # noqa: E402
 
 TOLERANCE = 0.01
 """Largest |fitted - true| over the data range, as a fraction of the largest |true| there."""

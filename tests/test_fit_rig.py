@@ -1,4 +1,4 @@
-"""The realistic Calspan TTC rig runs (``tyrekit.fit.rig``) against the statistics of the real pair they imitate.
+"""The realistic Calspan TTC rig runs (``tyrekit.synthetic.rig``) against the statistics of the real pair they imitate.
 
 The generated runs are written with the package's writers and read back with its readers, and checked as a
 user of real rig files would: blocks found by the gaps in ET, nominal levels as per-block medians. The expected
@@ -19,7 +19,7 @@ from conftest import TIR_DATA
 
 pytest.importorskip("scipy")
 from tyrekit import fit  # noqa: E402
-from tyrekit.fit import rig  # noqa: E402
+from tyrekit.synthetic import rig, rig_cornering, rig_drive_brake  # noqa: E402
 
 SCALE = 0.2
 CHANNELS = "ET V N SA IA RL RE P FX FY FZ MX MZ NFX NFY RST TSTI TSTC TSTO AMBTMP SR SL".split()
@@ -70,8 +70,8 @@ def pair(tmp_path_factory: pytest.TempPathFactory) -> Dict[str, Union[fit.Datase
     folder = tmp_path_factory.mktemp("rig")
     tyre = fs_tyre()
     runs = {
-        "corner": fit.rig_cornering(tyre, seed=3, scale=SCALE),
-        "drive": fit.rig_drive_brake(tyre, seed=4, scale=SCALE),
+        "corner": rig_cornering(tyre, seed=3, scale=SCALE),
+        "drive": rig_drive_brake(tyre, seed=4, scale=SCALE),
     }
     out: Dict[str, Union[fit.Dataset, fit.TtcRun]] = {}
     for name, run in runs.items():
@@ -85,7 +85,7 @@ def pair(tmp_path_factory: pytest.TempPathFactory) -> Dict[str, Union[fit.Datase
 
 def test_full_size_pair_has_the_real_blocks() -> None:
     tyre = fs_tyre()
-    corner, drive = fit.rig_cornering(tyre), fit.rig_drive_brake(tyre)
+    corner, drive = rig_cornering(tyre), rig_drive_brake(tyre)
     assert 130_000 < len(corner) + len(drive) < 142_000
     for run, count, durations in ((corner, 48, (12.49, 12.51)), (drive, 139, (2.99, 7.01))):
         assert list(run.columns) == CHANNELS and [run.units[k] for k in CHANNELS] == UNITS
@@ -203,9 +203,9 @@ def test_temperatures_are_the_real_ones(pair) -> None:
 
 def test_friction_follows_the_temperature(monkeypatch: pytest.MonkeyPatch) -> None:
     tyre = fs_tyre()
-    warm = fit.rig_cornering(tyre, scale=SCALE, noise=0.0)
+    warm = rig_cornering(tyre, scale=SCALE, noise=0.0)
     monkeypatch.setattr(rig, "FRICTION_TEMPERATURE", (61.0, 0.0))
-    fixed = fit.rig_cornering(tyre, scale=SCALE, noise=0.0)
+    fixed = rig_cornering(tyre, scale=SCALE, noise=0.0)
     ratio = np.array(
         [
             np.max(np.abs(warm.columns["FY"][b])) / np.max(np.abs(fixed.columns["FY"][b]))
@@ -234,21 +234,21 @@ def half_hysteresis(run: fit.TtcRun, channel: str) -> float:
 
 def test_slip_angle_hysteresis_is_the_real_one() -> None:
     tyre = fs_tyre()
-    unlagged = fit.rig_cornering(tyre, noise=0.0, sigma_alpha=0.0)
+    unlagged = rig_cornering(tyre, noise=0.0, sigma_alpha=0.0)
     assert half_hysteresis(unlagged, "FY") < 15.0 and half_hysteresis(unlagged, "MZ") < 0.8
-    assert 25.0 < half_hysteresis(fit.rig_cornering(tyre, noise=0.0), "FY") < 40.0
-    run = fit.rig_cornering(tyre)
+    assert 25.0 < half_hysteresis(rig_cornering(tyre, noise=0.0), "FY") < 40.0
+    run = rig_cornering(tyre)
     assert 30.0 < half_hysteresis(run, "FY") < 45.0 and 1.0 < half_hysteresis(run, "MZ") < 3.0
 
 
 def test_runs_are_deterministic_and_scale_is_checked() -> None:
     tyre = fs_tyre()
-    one, two, other = (fit.rig_drive_brake(tyre, seed=s, scale=0.05) for s in (1, 1, 2))
+    one, two, other = (rig_drive_brake(tyre, seed=s, scale=0.05) for s in (1, 1, 2))
     assert all(np.array_equal(one.columns[k], two.columns[k]) for k in CHANNELS)
     assert not np.array_equal(one.columns["FX"], other.columns["FX"])
     for scale in (0.0, 1.5):
         with pytest.raises(ValueError, match="scale"):
-            fit.rig_cornering(tyre, scale=scale)
+            rig_cornering(tyre, scale=scale)
 
 
 def test_run_needs_units_for_every_channel() -> None:

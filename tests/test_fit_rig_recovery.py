@@ -1,4 +1,4 @@
-"""``tyrekit fit`` on a rig-like Calspan pair (:mod:`tyrekit.fit.rig`) with no options, end to end.
+"""``tyrekit fit`` on a rig-like Calspan pair (:mod:`tyrekit.synthetic.rig`) with no options, end to end.
 
 A cornering run (.dat) and a drive/brake run (.mat) of a known Formula Student tyre, with the artefacts of the
 real files: blocks cut by gaps in time, five and four load levels that wander with the forces by +-5 and +-9 %,
@@ -28,6 +28,7 @@ from test_cli import run  # noqa: E402
 from test_fit_rig import fs_tyre  # noqa: E402
 from tyrekit import fit  # noqa: E402
 from tyrekit.fit.condition import sweep_kinds  # noqa: E402
+from tyrekit.synthetic import rig_cornering, rig_drive_brake  # noqa: E402
 
 SCALE = 0.2
 CORNERING_LOADS = [520.0, 1080.0, 1640.0, 2200.0, 2740.0]
@@ -39,8 +40,8 @@ def fitted(tmp_path_factory: pytest.TempPathFactory) -> Tuple[tyrekit.Tyre, Tupl
     truth = fs_tyre()
     folder = tmp_path_factory.mktemp("rig_fit")
     files = (folder / "B2356run4.dat", folder / "B2356run6.mat")
-    fit.write_ttc_dat(fit.rig_cornering(truth, seed=21, scale=SCALE), files[0])
-    fit.write_ttc_mat(fit.rig_drive_brake(truth, seed=22, scale=SCALE), files[1])
+    fit.write_ttc_dat(rig_cornering(truth, seed=21, scale=SCALE), files[0])
+    fit.write_ttc_mat(rig_drive_brake(truth, seed=22, scale=SCALE), files[1])
     out = folder / "fitted.tir"
     result = run("fit", *map(str, files), "-o", str(out), "--report", str(folder / "report.pdf"), timeout=900)
     return truth, files, out, result

@@ -24,7 +24,7 @@ from ttc_files import LB, MPH, PSI, write_ttc_dat, write_ttc_mat  # noqa: E402
 from tyrekit import fit  # noqa: E402
 from tyrekit.fit.condition import domain_mask  # noqa: E402
 from tyrekit.fit.fitter import _outputs  # noqa: E402
-from tyrekit.fit.synthetic import synthetic_run  # noqa: E402
+from tyrekit.synthetic import synthetic_run  # noqa: E402
 
 TRUTH = TIR_DATA / "FSAE_Defaults.tir"
 LOADS = np.array([50.0, 100.0, 150.0, 200.0, 250.0]) * LB

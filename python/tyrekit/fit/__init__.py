@@ -26,9 +26,7 @@ from tyrekit.fit.condition import (
 )
 from tyrekit.fit.fitter import FitError, FitResult, Progress, StageOutcome, compare, fit, fit_files, load_files
 from tyrekit.fit.quality import FitReport, StageMetrics
-from tyrekit.fit.rig import rig_cornering, rig_drive_brake
 from tyrekit.fit.stages import BOUNDS, CONSTRAINTS, STAGE_NAMES, STAGES, Stage
-from tyrekit.fit.synthetic import synthetic_run
 from tyrekit.io import (
     CHANNELS,
     DataError,
@@ -79,9 +77,6 @@ __all__ = [
     "read_ttc_dat",
     "read_ttc_mat",
     "read_tydex",
-    "rig_cornering",
-    "rig_drive_brake",
-    "synthetic_run",
     "write_ttc_dat",
     "write_ttc_mat",
 ]

@@ -3,7 +3,7 @@
 :func:`rig_cornering` and :func:`rig_drive_brake` record what the rig records of one run of ``tyre``: the TTC
 channels in SAE axes and metric units, as a :class:`tyrekit.io.TtcRun` that :func:`tyrekit.io.write_ttc_mat`
 and :func:`tyrekit.io.write_ttc_dat` write as TTC .mat and .dat files (which :func:`tyrekit.io.read_ttc_mat`
-and :func:`tyrekit.io.read_ttc_dat` read). Unlike :func:`tyrekit.fit.synthetic_run`, the runs carry the artefacts
+and :func:`tyrekit.io.read_ttc_dat` read). Unlike :func:`tyrekit.synthetic.synthetic_run`, the runs carry the artefacts
 of real rig files. Their statistics were measured on a real Calspan cornering + drive/brake pair of a
 16x7.5-10 Formula Student tyre:
 
