@@ -1,0 +1,413 @@
+"""The studio's page, built with Panel over a :class:`tyrekit.studio.session.Session` (docs/studio.md#page).
+
+One :class:`Studio` per browser tab: the Data, Fit and Explore panels, every plot a Bokeh figure whose data
+sources are replaced when the session changes. The session does the work; this module only lays it out and
+forwards what the user does.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+from typing import Any, Callable, Dict, List, Sequence, Tuple
+
+import numpy as np
+import panel as pn
+from bokeh.models import ColumnDataSource, LinearColorMapper
+from bokeh.palettes import Category10_10
+from bokeh.plotting import figure
+
+from tyrekit.fit.stages import STAGE_NAMES
+from tyrekit.studio.session import DATA_SUFFIXES, TYRE_SUFFIXES, Message, Session
+
+TIME_CHANNELS: Tuple[Tuple[str, str, float], ...] = (
+    ("fz", "F_z [N]", 1.0),
+    ("alpha", "slip angle [deg]", 180.0 / math.pi),
+    ("kappa", "slip ratio [-]", 1.0),
+    ("gamma", "camber [deg]", 180.0 / math.pi),
+    ("p", "pressure [kPa]", 1e-3),
+    ("vx", "speed [km/h]", 3.6),
+)
+"""The channels of the time view: (Dataset channel, axis label, factor from SI)."""
+TIME_POINTS = 8_000
+"""The most samples the time view and the measured points of each view draw (an even subset of more): the page
+opens in about the time of an empty Panel page plus a second (docs/studio.md#speed)."""
+LOAD_FACTORS = (0.5, 1.0, 1.5)
+"""The loads of the model curves, as multiples of FNOMIN."""
+ELLIPSE_ALPHAS_DEG = (2.0, 4.0, 8.0)
+"""Slip angles of the friction ellipse's slip-ratio sweeps [deg]."""
+CURVES: Tuple[Tuple[str, str, str, str], ...] = (
+    ("fy", "alpha", "F_y [N] against slip angle", "slip angle [deg]"),
+    ("mz", "alpha", "M_z [N m] against slip angle", "slip angle [deg]"),
+    ("fx", "kappa", "F_x [N] against slip ratio", "slip ratio [-]"),
+)
+"""The model views: (output, slip, title, x label)."""
+
+
+class Studio:
+    """The page of one tab.
+
+    Parameters
+    ----------
+    session : Session
+        Its state.
+    """
+
+    def __init__(self, session: Session) -> None:
+        self.session = session
+        self.alerts = pn.Column(sizing_mode="stretch_width")
+        self.upload = pn.widgets.FileInput(accept=",".join(DATA_SUFFIXES + TYRE_SUFFIXES), multiple=True)
+        self.upload.param.watch(self._uploaded, "value")
+        self.files = pn.widgets.Tabulator(_frame([]), disabled=True, show_index=False, sizing_mode="stretch_width")
+        self.refused = pn.widgets.Tabulator(_frame([]), disabled=True, show_index=False, sizing_mode="stretch_width")
+        self.levels = pn.widgets.Tabulator(_frame([]), disabled=True, show_index=False, sizing_mode="stretch_width")
+        self.leave_out = pn.widgets.MultiChoice(label="blocks left out of the fit and the views", options=[])
+        self.leave_out.param.watch(self._left_out, "value")
+        self.time_sources = {c: ColumnDataSource({"x": [], "y": [], "block": []}) for c, _, _ in TIME_CHANNELS}
+        self.stages = pn.widgets.CheckButtonGroup(label="stages", options=list(STAGE_NAMES), value=list(STAGE_NAMES))
+        self.from_edited = pn.widgets.Checkbox(label="start from the tyre in Explore", value=False)
+        self.run_button = pn.widgets.Button(label="Run fit", color="primary")
+        self.run_button.on_click(self._run_fit)
+        self.cancel_button = pn.widgets.Button(label="Cancel", color="warning", disabled=True)
+        self.cancel_button.on_click(lambda _: self.session.cancel_fit())
+        self.progress = pn.pane.Markdown("no fit yet", sizing_mode="stretch_width")
+        self.rms = pn.widgets.Tabulator(_frame([]), disabled=True, show_index=False, sizing_mode="stretch_width")
+        self.fit_notes = pn.pane.Markdown("", sizing_mode="stretch_width")
+        self.key = pn.widgets.AutocompleteInput(
+            name="parameter", options=sorted(self.session.tyre.params), case_sensitive=False, min_characters=1
+        )
+        self.value = pn.widgets.TextInput(label="value", placeholder="a number")
+        self.slider = pn.widgets.FloatSlider(label="or drag", start=0.0, end=1.0, step=0.01, value=0.5, disabled=True)
+        self.key.param.watch(self._picked, ["value", "value_input"])
+        self.slider.param.watch(self._dragged, "value_throttled")
+        set_button = pn.widgets.Button(label="Set", color="primary")
+        set_button.on_click(self._typed)
+        undo_button = pn.widgets.Button(label="Undo")
+        undo_button.on_click(self._undo)
+        reset_button = pn.widgets.Button(label="Reset to the fitted or opened values")
+        reset_button.on_click(self._reset)
+        self.tyre_title = pn.pane.Markdown("", sizing_mode="stretch_width")
+        self.parameters = pn.widgets.Tabulator(
+            _frame([]), disabled=True, show_index=False, pagination="local", page_size=15, sizing_mode="stretch_width"
+        )
+        self.order: List[str] = []
+        """The parameters in the order of the table's rows: those changed first."""
+        self.curve_sources = {
+            (o, s): [ColumnDataSource({"x": [], "y": []}) for _ in LOAD_FACTORS] for o, s, _, _ in CURVES
+        }
+        self.measured_sources = {(o, s): ColumnDataSource({"x": [], "y": []}) for o, s, _, _ in CURVES}
+        self.ellipse_sources = [ColumnDataSource({"x": [], "y": []}) for _ in ELLIPSE_ALPHAS_DEG]
+        download = pn.widgets.FileDownload(callback=self._tir_file, filename="tyrekit.tir", label="Download .tir")
+        self.layout = pn.Column(
+            pn.pane.Markdown("# tyrekit studio", margin=(0, 10)),
+            self.alerts,
+            pn.Tabs(
+                ("Data", self._data_panel()),
+                (
+                    "Fit",
+                    pn.Column(
+                        pn.Row(self.stages),
+                        pn.Row(self.from_edited, self.run_button, self.cancel_button),
+                        self.progress,
+                        self.rms,
+                        self.fit_notes,
+                    ),
+                ),
+                (
+                    "Explore",
+                    pn.Column(
+                        self.tyre_title,
+                        pn.Row(self.key, self.value, set_button, undo_button, reset_button, download),
+                        self.slider,
+                        pn.Row(*self._curve_figures()),
+                        self.parameters,
+                    ),
+                ),
+                dynamic=True,
+            ),
+            sizing_mode="stretch_width",
+        )
+        self.refresh_data()
+        self.refresh_tyre()
+
+    # -- panels ------------------------------------------------------------------------------------------------
+
+    def _data_panel(self) -> pn.Column:
+        plots: List[Any] = []
+        for channel, label, _ in TIME_CHANNELS:
+            fig = figure(height=120, sizing_mode="stretch_width", toolbar_location=None, y_axis_label=label)
+            colours = LinearColorMapper(palette=Category10_10, low=-0.5, high=9.5)
+            fig.scatter(
+                "x", "y", source=self.time_sources[channel], color={"field": "block", "transform": colours}, size=2
+            )
+            if plots:
+                fig.x_range = plots[0].x_range
+            plots.append(fig)
+        plots[-1].xaxis.axis_label = "time [s]"
+        return pn.Column(
+            pn.pane.Markdown("Open measurement files (.mat, .dat, .tdx, .csv) and property files (.tir):"),
+            self.upload,
+            pn.pane.Markdown("### Files"),
+            self.files,
+            pn.pane.Markdown("### Channels refused"),
+            self.refused,
+            pn.pane.Markdown("### Levels found"),
+            self.levels,
+            self.leave_out,
+            pn.pane.Markdown("### Conditions against time, coloured by block"),
+            pn.Column(*[pn.pane.Bokeh(p, sizing_mode="stretch_width") for p in plots], sizing_mode="stretch_width"),
+        )
+
+    def _curve_figures(self) -> List[pn.pane.Bokeh]:
+        panes = []
+        for output, sweep, title, x_label in CURVES:
+            fig = figure(title=title, height=300, width=380, x_axis_label=x_label, toolbar_location="right")
+            fig.scatter("x", "y", source=self.measured_sources[output, sweep], color="#bbbbbb", size=2)
+            for source, colour, factor in zip(self.curve_sources[output, sweep], Category10_10, LOAD_FACTORS):
+                fig.line("x", "y", source=source, color=colour, line_width=2, legend_label=f"{factor:g} FNOMIN")
+            fig.legend.location = "top_left"
+            panes.append(pn.pane.Bokeh(fig))
+        fig = figure(title="F_x against F_y, slip-ratio sweeps", height=300, width=380, x_axis_label="F_y [N]")
+        for source, colour, alpha in zip(self.ellipse_sources, Category10_10, ELLIPSE_ALPHAS_DEG):
+            fig.line("x", "y", source=source, color=colour, line_width=2, legend_label=f"alpha {alpha:g} deg")
+        panes.append(pn.pane.Bokeh(fig))
+        return panes
+
+    # -- refreshing ------------------------------------------------------------------------------------------
+
+    def refresh_data(self) -> None:
+        """Redraw the Data panel from the session."""
+        s = self.session
+        self.files.value = _frame(
+            [
+                {"file": name, "samples": len(d), "channels": ", ".join(d.names), "tyre": d.tyre_id}
+                for name, d in s.data.items()
+            ]
+            + [
+                {"file": name, "samples": 0, "channels": "property file", "tyre": t.format}
+                for name, t in s.tyres.items()
+            ]
+        )
+        self.refused.value = _frame(
+            [{"file": r.source, "channel": r.channel, "why": r.reason} for d in s.data.values() for r in d.refused]
+        )
+        data = s.conditioned()
+        self.levels.value = _frame(
+            [
+                {"file": level.source, "channel": level.channel, "levels": _levels_text(level.channel, level.levels)}
+                for level in (data.levels if data is not None else ())
+            ]
+        )
+        blocks = s.blocks()
+        self.leave_out.options = [str(b["block"]) for b in blocks]
+        if data is not None:
+            step = max(1, len(data) // TIME_POINTS)
+            part = data.select(np.arange(0, len(data), step))
+            kept = ~np.isin(part["block"], sorted(s.excluded))
+            t = part["t"] if "t" in part else np.arange(len(part), dtype=float)
+            colour = np.mod(part["block"], 10.0)
+            for channel, _, factor in TIME_CHANNELS:
+                values = part.get(channel, np.nan) * factor
+                _replace(self.time_sources[channel], {"x": t[kept], "y": values[kept], "block": colour[kept]})
+        self._measured()
+        self.show_messages()
+
+    def refresh_tyre(self, edited: str = "") -> None:
+        """Redraw the Explore panel's curves from the edited tyre, and its parameter table (the parameters changed
+        first): the row of ``edited`` alone when the rows keep their order, else all of it.
+
+        Parameters
+        ----------
+        edited : str
+            The parameter just edited; "" after anything else (a tyre opened or fitted, undo, reset).
+        """
+        s = self.session
+        tyre = s.tyre
+        fnomin = tyre.params["FNOMIN"]
+        loads = [f * fnomin for f in LOAD_FACTORS]
+        for output, sweep, _, _ in CURVES:
+            slip, curves = s.curves(sweep, output, loads)
+            x = np.degrees(slip) if sweep == "alpha" else slip
+            for source, values in zip(self.curve_sources[output, sweep], curves):
+                _replace(source, {"x": x, "y": values})
+        kappa = np.linspace(-0.3, 0.3, 200)
+        for source, alpha in zip(self.ellipse_sources, ELLIPSE_ALPHAS_DEG):
+            out = tyre.steady_state(fnomin, kappa=kappa, alpha=math.radians(alpha), outputs=("fx", "fy"), limits=False)
+            _replace(source, {"x": out.fy, "y": out.fx})
+        self.tyre_title.object = f"### {s.tyre_name}: {tyre.format}, FNOMIN {fnomin:g} N, {len(s.history)} edit(s)"
+        changed = sorted(k for k in tyre.params if tyre.params[k] != s.reference.params[k])
+        keys = changed + sorted(set(tyre.params) - set(changed))
+        if edited and keys == self.order:
+            row = keys.index(edited)
+            self.parameters.patch({"value": [(row, tyre.params[edited])]})
+            return
+        self.order = keys
+        rows = [
+            {
+                "parameter": k,
+                "value": tyre.params[k],
+                "opened or fitted": s.reference.params[k],
+            }
+            for k in keys
+        ]
+        self.parameters.value = _frame(rows)
+
+    def _measured(self) -> None:
+        data = self.session.kept()
+        for (output, sweep), source in self.measured_sources.items():
+            if data is None or output not in data or sweep not in data:
+                _replace(source, {"x": [], "y": []})
+                continue
+            part = data.select(np.arange(0, len(data), max(1, len(data) // TIME_POINTS)))
+            x = np.degrees(part[sweep]) if sweep == "alpha" else part[sweep]
+            _replace(source, {"x": x, "y": part[output]})
+
+    def show_messages(self) -> None:
+        """Show the session's last messages, errors first."""
+        alerts = {"error": "danger", "warning": "warning", "info": "light"}
+        recent = self.session.messages[-6:]
+        self.alerts.objects = [
+            pn.pane.Alert(m.text, alert_type=alerts[m.level], margin=(2, 10)) for m in sorted(recent, key=_urgency)
+        ]
+
+    # -- what the user does ----------------------------------------------------------------------------------
+
+    def _uploaded(self, event: Any) -> None:
+        values = event.new if isinstance(event.new, list) else [event.new]
+        names = self.upload.filename if isinstance(self.upload.filename, list) else [self.upload.filename]
+        for name, content in zip(names, values):
+            if content is not None:
+                self.session.open(str(name), bytes(content))
+        self.refresh_data()
+        self.refresh_tyre()
+
+    def _left_out(self, event: Any) -> None:
+        self.session.exclude([int(b) for b in event.new])
+        self.refresh_data()
+
+    def _picked(self, event: Any) -> None:
+        key = str(event.new or "").upper()
+        if key not in self.session.tyre.params:
+            self.slider.disabled = True
+            return
+        value = self.session.tyre.params[key]
+        self.value.value = f"{value:.10g}"
+        span = max(abs(value), 1.0)
+        self.slider.param.update(start=value - span, end=value + span, step=span / 100, value=value, disabled=False)
+
+    def _typed(self, _: Any) -> None:
+        self._set(self.key.value_input or self.key.value, self.value.value_input or self.value.value)
+
+    def _dragged(self, event: Any) -> None:
+        self._set(self.key.value, event.new)
+
+    def _set(self, key: Any, value: Any) -> None:
+        try:
+            if not key or value is None or str(value).strip() == "":
+                raise ValueError("choose a parameter and a value")
+            try:
+                number = float(value)
+            except ValueError:
+                raise ValueError(f"{value!r} is not a number") from None
+            self.session.set_parameter(str(key), number)
+        except ValueError as e:
+            self.session.messages.append(Message("error", str(e)))
+            self.show_messages()
+            return
+        self.refresh_tyre(str(key).strip().upper())
+
+    def _undo(self, _: Any) -> None:
+        self.session.undo()
+        self.refresh_tyre()
+
+    def _reset(self, _: Any) -> None:
+        self.session.reset()
+        self.refresh_tyre()
+
+    def _run_fit(self, _: Any) -> None:
+        try:
+            self.session.start_fit(self.stages.value, self.from_edited.value)
+        except ValueError as e:
+            self.session.messages.append(Message("error", f"fit: {e}"))
+            self.show_messages()
+            return
+        self.run_button.disabled, self.cancel_button.disabled = True, False
+        self.watcher = pn.state.add_periodic_callback(self._watch_fit, period=300)
+
+    def _watch_fit(self) -> None:
+        job = self.session.job
+        if job is None:
+            return
+        cost = f", cost {job.cost:.4g}" if math.isfinite(job.cost) else ""
+        self.progress.object = f"**{job.state}**: stage {job.stage or '-'}, iteration {job.iteration}{cost}, " + (
+            f"{job.seconds:.1f} s"
+        )
+        if job.state == "running":
+            return
+        self.watcher.stop()
+        self.run_button.disabled, self.cancel_button.disabled = False, True
+        if job.state == "failed":
+            self.session.messages.append(Message("error", f"fit failed: {job.error}"))
+        result = job.result
+        if result is not None:
+            report = result.report  # type: ignore[attr-defined]
+            rows = report.summary_rows()
+            self.rms.value = _frame([dict(zip(rows[0], r)) for r in rows[1:]])
+            notes = [f"- warning: {w}" for w in job.warnings] + [f"- {n}" for n in report.notes[:40]]
+            self.fit_notes.object = "\n".join(notes)
+            self.refresh_data()
+        self.refresh_tyre()
+        self.show_messages()
+
+    def _tir_file(self) -> io.StringIO:
+        return io.StringIO(self.session.tir_text())
+
+
+def _replace(source: ColumnDataSource, data: Dict[str, Any]) -> None:
+    """Replace a data source's columns from a callback of the page, as Panel changes its own Bokeh models: with the
+    document's events sent by Panel (a Bokeh model changed outside the document's lock is refused)."""
+    with pn.io.unlocked():
+        source.data = data
+
+
+def _urgency(message: Message) -> int:
+    return {"error": 0, "warning": 1}.get(message.level, 2)
+
+
+def _levels_text(channel: str, levels: Sequence[float]) -> str:
+    factor, unit = {"fz": (1.0, "N"), "gamma": (180 / math.pi, "deg"), "p": (1e-3, "kPa"), "vx": (3.6, "km/h")}.get(
+        channel, (1.0, "")
+    )
+    return ", ".join(f"{v * factor:.4g}" for v in levels) + f" {unit}"
+
+
+def _frame(rows: List[Dict[str, Any]]) -> Any:
+    """A pandas DataFrame of the rows (Tabulator's value); one empty column without rows."""
+    import pandas as pd
+
+    return pd.DataFrame(rows) if rows else pd.DataFrame({"": []})
+
+
+def page(preloaded: Sequence[Tuple[str, bytes]]) -> Callable[[], pn.viewable.Viewable]:
+    """The function the server calls for each new tab: a fresh session with the preloaded files opened.
+
+    Parameters
+    ----------
+    preloaded : sequence of (str, bytes)
+        Files named on the command line: (name, contents).
+
+    Returns
+    -------
+    callable
+        Builds the page of a new tab.
+    """
+
+    def build() -> pn.viewable.Viewable:
+        session = Session()
+        for name, content in preloaded:
+            session.open(name, content)
+        studio = Studio(session)
+        pn.state.on_session_destroyed(lambda _: session.cancel_fit())
+        return studio.layout
+
+    return build

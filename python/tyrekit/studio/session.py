@@ -1,0 +1,457 @@
+"""What one browser tab of the studio holds, apart from the page: the files opened, the data kept, the tyre being
+edited with its history, and the fit running in the background (docs/studio.md#session).
+
+Nothing here knows the page: :mod:`tyrekit.studio.app` draws a :class:`Session` and calls its methods. A file
+reaches a session only as a name and its bytes (an upload, or a file named on the command line that the server
+read once); no request names a path on the machine.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import threading
+import time
+import warnings
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from tyrekit._core import TirError
+from tyrekit.examples import example_tyre
+from tyrekit.io.dataset import Array, Dataset
+from tyrekit.io.errors import DataError
+from tyrekit.io.measurements import parse_csv
+from tyrekit.io.text import decode
+from tyrekit.io.tir import parse_tir
+from tyrekit.io.ttc import parse_ttc_dat, parse_ttc_mat
+from tyrekit.io.tydex import parse_tydex
+from tyrekit.tyre import Tyre
+
+DATA_SUFFIXES = (".mat", ".dat", ".tdx", ".csv")
+"""Measurement files the studio opens."""
+TYRE_SUFFIXES = (".tir",)
+"""Property files the studio opens."""
+MAX_FILE_BYTES = 200 * 2**20
+"""The largest file a session takes [bytes]."""
+CURVE_POINTS = 200
+"""Points of each model curve."""
+
+
+class Cancelled(Exception):
+    """Raised inside a fit when its tab asked to stop it."""
+
+
+@dataclass(frozen=True)
+class Message:
+    """What the page tells the user about something they did."""
+
+    level: str
+    """"info", "warning" or "error"."""
+    text: str
+
+
+@dataclass
+class FitJob:
+    """A fit running in a background thread: its progress, and its result or error when it ends."""
+
+    stages: Tuple[str, ...]
+    state: str = "running"
+    """"running", "done", "failed" or "cancelled"."""
+    stage: str = ""
+    iteration: int = 0
+    cost: float = math.nan
+    started: float = field(default_factory=time.perf_counter)
+    seconds: float = 0.0
+    error: str = ""
+    warnings: Tuple[str, ...] = ()
+    result: Optional[object] = None
+    """The :class:`tyrekit.fit.FitResult` of a fit that is done."""
+    cancel: threading.Event = field(default_factory=threading.Event)
+    thread: Optional[threading.Thread] = None
+
+
+class Session:
+    """The state of one studio tab.
+
+    Parameters
+    ----------
+    tyre : Tyre, optional
+        The tyre edited at the start; default the bundled example (MFeval's MF 6.1 file).
+    """
+
+    def __init__(self, tyre: Optional[Tyre] = None) -> None:
+        self.data: Dict[str, Dataset] = {}
+        """Measurement files opened, by name, as read (SI, ISO-W)."""
+        self.tyres: Dict[str, Tyre] = {}
+        """Property files opened (and fitted), by name, as read."""
+        start = tyre if tyre is not None else example_tyre()
+        self.tyre_name = "example (MagicFormula61_Parameters.tir)" if tyre is None else "start"
+        self.tyre: Tyre = _copy(start)
+        """The tyre the views draw and the parameter table edits."""
+        self.reference: Tyre = _copy(start)
+        """The values "reset" returns to: the tyre as opened or fitted."""
+        self.history: List[Tuple[str, float]] = []
+        """(parameter, value before) of every edit, the last one last."""
+        self.excluded: set[int] = set()
+        """Condition blocks of the conditioned data left out of the fit and the views."""
+        self.messages: List[Message] = []
+        self.job: Optional[FitJob] = None
+        self._conditioned: Optional[Dataset] = None
+        self._lock = threading.Lock()
+
+    # -- files -------------------------------------------------------------------------------------------------
+
+    def open(self, name: str, content: bytes) -> Message:
+        """Open a file from its name and bytes: a measurement file (.mat, .dat, .tdx, .csv) or a .tir.
+
+        Parameters
+        ----------
+        name : str
+            The file's name (only its suffix and its base name are used).
+        content : bytes
+            Its contents.
+
+        Returns
+        -------
+        Message
+            What was opened, or why not ("error": the session is unchanged).
+        """
+        base = os.path.basename(name) or "file"
+        suffix = os.path.splitext(base)[1].lower()
+        try:
+            if len(content) > MAX_FILE_BYTES:
+                raise DataError(f"{base}: {len(content)} bytes, more than the studio's {MAX_FILE_BYTES} a file")
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                if suffix in TYRE_SUFFIXES:
+                    tyre = parse_tir(decode(content, base), base)
+                    self.tyres[base] = tyre
+                    self.use_tyre(base)
+                    what = f"{base}: {tyre.format} property file, FNOMIN {tyre.params['FNOMIN']:g} N"
+                elif suffix in DATA_SUFFIXES:
+                    dataset = _parse_data(base, suffix, content)
+                    self.data[base] = dataset
+                    self._conditioned = None
+                    self.excluded.clear()
+                    refused = f", {len(dataset.refused)} channels refused" if dataset.refused else ""
+                    what = f"{base}: {len(dataset)} samples, {len(dataset.names)} channels{refused}"
+                else:
+                    known = ", ".join(DATA_SUFFIXES + TYRE_SUFFIXES)
+                    raise DataError(f"{base}: unknown file type {suffix or '(none)'!r}; the studio opens {known}")
+        except (DataError, TirError, ValueError, OSError) as e:
+            return self._say("error", " ".join(str(e).split()) or type(e).__name__)
+        for w in caught:
+            self._say("warning", str(w.message))
+        return self._say("info", f"opened {what}")
+
+    def close(self, name: str) -> None:
+        """Forget a file opened.
+
+        Parameters
+        ----------
+        name : str
+            Its name.
+        """
+        if self.data.pop(name, None) is not None:
+            self._conditioned = None
+            self.excluded.clear()
+        self.tyres.pop(name, None)
+
+    def use_tyre(self, name: str) -> None:
+        """Edit a property file opened (or fitted) from now on; its values are what "reset" returns to.
+
+        Parameters
+        ----------
+        name : str
+            Its name in :attr:`tyres`.
+        """
+        self.tyre = _copy(self.tyres[name])
+        self.reference = _copy(self.tyres[name])
+        self.tyre_name = name
+        self.history.clear()
+
+    def conditioned(self) -> Optional[Dataset]:
+        """The measurement files joined and conditioned (:func:`tyrekit.fit.load_files`' steps), cached; None
+        without measurement files, or if conditioning fails (the message says why).
+
+        Returns
+        -------
+        Dataset or None
+            Every block, the excluded ones too.
+        """
+        if self._conditioned is None and self.data:
+            from tyrekit.fit.condition import condition
+
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                try:
+                    joined = Dataset.concat(list(self.data.values()))
+                    self._conditioned = condition(joined)
+                except (DataError, ValueError) as e:
+                    self._say("error", f"conditioning: {e}")
+            for w in caught:
+                self._say("warning", str(w.message))
+        return self._conditioned
+
+    def kept(self) -> Optional[Dataset]:
+        """The conditioned samples less the excluded blocks: what the fit uses.
+
+        Returns
+        -------
+        Dataset or None
+            The samples, or None without data.
+        """
+        data = self.conditioned()
+        if data is None or not self.excluded:
+            return data
+        return data.select(~np.isin(data["block"], sorted(self.excluded)))
+
+    def blocks(self) -> List[Dict[str, Union[int, float, str]]]:
+        """One row per condition block of the conditioned data: number, file, samples, nominal conditions.
+
+        Returns
+        -------
+        list of dict
+            ``block``, ``file``, ``samples``, ``fz``, ``gamma_deg``, ``p_kpa``, ``kept``.
+        """
+        data = self.conditioned()
+        if data is None:
+            return []
+        names = list(self.data)
+        rows: List[Dict[str, Union[int, float, str]]] = []
+        ids, first, counts = np.unique(data["block"], return_index=True, return_counts=True)
+        for block, i, n in zip(ids, first, counts):
+            rows.append(
+                {
+                    "block": int(block),
+                    "file": names[int(data.files()[i])] if len(names) > 1 else names[0],
+                    "samples": int(n),
+                    "fz": round(float(data.get("fz_nom", np.nan)[i]), 1),
+                    "gamma_deg": round(math.degrees(float(data.get("gamma_nom", 0.0)[i])), 2),
+                    "p_kpa": round(float(data.get("p_nom", np.nan)[i]) / 1e3, 1),
+                    "kept": int(block) not in self.excluded,
+                }
+            )
+        return rows
+
+    def exclude(self, blocks: Sequence[int]) -> None:
+        """Leave these condition blocks out of the fit and the views (and put back every other one).
+
+        Parameters
+        ----------
+        blocks : sequence of int
+            Block numbers (:meth:`blocks`).
+        """
+        self.excluded = {int(b) for b in blocks}
+
+    # -- the tyre ----------------------------------------------------------------------------------------------
+
+    def set_parameter(self, name: str, value: float) -> None:
+        """Change one parameter of the edited tyre; the edit can be undone.
+
+        Parameters
+        ----------
+        name : str
+            A .tir key (any case).
+        value : float
+            Its new value.
+
+        Raises
+        ------
+        ValueError
+            For an unknown key, a value that is not a finite number, or one the equations cannot use (the tyre
+            keeps its old value).
+        """
+        key = name.strip().upper()
+        if key not in self.tyre.params:
+            raise ValueError(f"no parameter {name!r} (a .tir key such as PDY1)")
+        if not math.isfinite(value):
+            raise ValueError(f"{key}: {value} is not a finite number")
+        old = self.tyre.params[key]
+        self.tyre.params[key] = float(value)
+        try:
+            self.tyre.steady_state(self.tyre.params["FNOMIN"], alpha=0.05, kappa=0.05)
+        except ValueError as e:
+            self.tyre.params[key] = old
+            raise ValueError(f"{key} = {value:g}: {e}") from None
+        self.history.append((key, old))
+
+    def undo(self) -> Optional[str]:
+        """Take back the last edit.
+
+        Returns
+        -------
+        str or None
+            The parameter restored, None if there was no edit.
+        """
+        if not self.history:
+            return None
+        key, old = self.history.pop()
+        self.tyre.params[key] = old
+        return key
+
+    def reset(self, name: Optional[str] = None) -> None:
+        """Return one parameter (or every one) to its value in the tyre as opened or fitted; can be undone.
+
+        Parameters
+        ----------
+        name : str, optional
+            A .tir key; default all.
+        """
+        keys = [name.strip().upper()] if name else list(self.tyre.params)
+        for key in keys:
+            if self.tyre.params[key] != self.reference.params[key]:
+                self.history.append((key, self.tyre.params[key]))
+                self.tyre.params[key] = self.reference.params[key]
+
+    def curves(
+        self, sweep: str, output: str, loads: Sequence[float], tyre: Optional[Tyre] = None
+    ) -> Tuple[Array, List[Array]]:
+        """Model curves of one output against a slip at several loads, at zero camber and the tyre's nominal
+        pressure and speed; limits off.
+
+        Parameters
+        ----------
+        sweep : str
+            "alpha" (-15 .. 15 deg) or "kappa" (-0.3 .. 0.3).
+        output : str
+            An output name ("fx", "fy", "mz", ...).
+        loads : sequence of float
+            The loads [N].
+        tyre : Tyre, optional
+            Default the edited tyre.
+
+        Returns
+        -------
+        slip : numpy.ndarray
+            The slips [rad or -].
+        values : list of numpy.ndarray
+            One curve per load.
+        """
+        chosen = self.tyre if tyre is None else tyre
+        span = math.radians(15.0) if sweep == "alpha" else 0.3
+        slip = np.linspace(-span, span, CURVE_POINTS)
+        fz = np.repeat(np.asarray(loads, dtype=np.float64), CURVE_POINTS)
+        slips = np.tile(slip, len(loads))
+        zero = np.zeros_like(slips)
+        alpha, kappa = (slips, zero) if sweep == "alpha" else (zero, slips)
+        result = chosen.steady_state(fz, kappa=kappa, alpha=alpha, outputs=(output,), limits=False)
+        values = np.asarray(getattr(result, output)).reshape(len(loads), CURVE_POINTS)
+        return slip, list(values)
+
+    def tir_text(self) -> str:
+        """The edited tyre as a .tir file, read back to check that it gives the same forces.
+
+        Returns
+        -------
+        str
+            The file's text.
+
+        Raises
+        ------
+        ValueError
+            If the text read back differs from the tyre (it never should).
+        """
+        text = self.tyre.to_tir_string()
+        again = parse_tir(text, "export")
+        alpha = np.radians(np.linspace(-12.0, 12.0, 25))
+        fz = self.tyre.params["FNOMIN"]
+        a = self.tyre.steady_state(fz, alpha=alpha, kappa=0.05 * np.sign(alpha), outputs=("fx", "fy", "mz"))
+        b = again.steady_state(fz, alpha=alpha, kappa=0.05 * np.sign(alpha), outputs=("fx", "fy", "mz"))
+        for channel in ("fx", "fy", "mz"):
+            if not np.array_equal(getattr(a, channel), getattr(b, channel)):
+                raise ValueError(f"the exported .tir gives another {channel}")
+        return text
+
+    # -- the fit -----------------------------------------------------------------------------------------------
+
+    def start_fit(self, stages: Sequence[str], start_from_edited: bool = False) -> FitJob:
+        """Fit the kept samples in a background thread; :attr:`job` follows it.
+
+        Parameters
+        ----------
+        stages : sequence of str
+            Stage names (:data:`tyrekit.fit.stages.STAGE_NAMES`).
+        start_from_edited : bool
+            Start from the edited tyre instead of the fitter's own start sized from the data.
+
+        Returns
+        -------
+        FitJob
+            The job, running.
+
+        Raises
+        ------
+        ValueError
+            Without measurement data, while another fit runs, or for an unknown stage.
+        """
+        from tyrekit.fit.fitter import check_options
+
+        data = self.kept()
+        if data is None or len(data) == 0:
+            raise ValueError("open a measurement file first")
+        if self.job is not None and self.job.state == "running":
+            raise ValueError("a fit is running: wait for it or cancel it")
+        check_options(list(stages))
+        job = FitJob(tuple(stages))
+        start = _copy(self.tyre) if start_from_edited else None
+        job.thread = threading.Thread(target=self._fit, args=(job, data, start), daemon=True, name="tyrekit-fit")
+        self.job = job
+        job.thread.start()
+        return job
+
+    def cancel_fit(self) -> None:
+        """Ask the running fit to stop at its next iteration (it ends "cancelled")."""
+        if self.job is not None:
+            self.job.cancel.set()
+
+    def _fit(self, job: FitJob, data: Dataset, start: Optional[Tyre]) -> None:
+        from tyrekit.fit.fitter import Progress, fit
+
+        def progress(event: Progress) -> None:
+            if job.cancel.is_set():
+                raise Cancelled()
+            job.stage, job.iteration, job.cost = event.stage, event.iteration, event.cost
+            job.seconds = time.perf_counter() - job.started
+
+        try:
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                result = fit(data, start=start, stages=job.stages, progress=progress)
+            job.warnings = tuple(dict.fromkeys(str(w.message) for w in caught))
+            name = f"fitted {time.strftime('%H:%M:%S')}.tir"
+            with self._lock:
+                self.tyres[name] = result.tyre
+                self.use_tyre(name)
+            job.result = result
+            job.state = "done"
+        except Cancelled:
+            job.state = "cancelled"
+        except Exception as e:  # the fit's errors reach the page as text; the session and the server go on
+            job.error = f"{type(e).__name__}: {' '.join(str(e).split())}"
+            job.state = "failed"
+        job.seconds = time.perf_counter() - job.started
+
+    def _say(self, level: str, text: str) -> Message:
+        message = Message(level, text)
+        self.messages.append(message)
+        return message
+
+
+def _parse_data(name: str, suffix: str, content: bytes) -> Dataset:
+    """A measurement file from its bytes, by its suffix, with the reader the command line uses."""
+    if suffix == ".mat":
+        return parse_ttc_mat(content, name)
+    text = decode(content, name)
+    if suffix == ".dat":
+        return parse_ttc_dat(text, name)
+    if suffix == ".tdx":
+        return parse_tydex(text, name)
+    return parse_csv(text, name)
+
+
+def _copy(tyre: Tyre) -> Tyre:
+    """An independent copy of a tyre (its parameters can be changed without touching the original)."""
+    return parse_tir(tyre.to_tir_string(), "studio copy")
