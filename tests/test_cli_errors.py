@@ -111,8 +111,11 @@ def cases(f: Dict[str, Path], out: Path) -> List[Tuple[str, List[str], str]]:
         ("fit-many", [str(f["manifest"]), "-o", str(out / "many"), "--settle", "nan"], "--settle"),
         ("fit-many", [str(f["manifest"]), "-o", str(out / "many"), "--workers", "x"], "--workers"),
     ]
+    for bad in ("missing", "folder", "garbage.mat", "empty.dat", "garbage.tir"):  # checked before the server starts
+        rows.append(("studio", ["--no-browser", str(f[bad])], f[bad].name))
     for value in NUMBER_OPTIONS:
         rows += [
+            ("studio", ["--no-browser", "--port", value], "--port"),
             ("eval", [tir, "-i", points, "-o", str(out / "o.csv"), "--threads", value], "--threads"),
             ("plot", [tir, "-o", str(out / "p.png"), "--fz", value], "--fz"),
             ("curve", ["--b", value, "--c", "1.3", "--d", "4000", "--e", "-0.5"], ""),

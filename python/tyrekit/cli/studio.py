@@ -59,15 +59,21 @@ def run(args: argparse.Namespace) -> int:
     Raises
     ------
     UserError
-        Without the studio extra.
+        Without the studio extra, or for a file named that cannot be opened (checked before the server starts).
     """
     try:
         import panel  # noqa: F401
     except ImportError:
         raise UserError("tyrekit studio needs the studio extra: python -m pip install 'tyrekit[studio]'") from None
     from tyrekit.studio.server import LOCAL, read_files, start
+    from tyrekit.studio.session import Session
 
     files = read_files(args.files)
+    check = Session()
+    for name, content in files:
+        message = check.open(name, content)
+        if message.level == "error":
+            raise UserError(message.text)
     if args.host != LOCAL:
         print(
             f"{PROG}: warning: listening on {args.host}: the studio is reachable from other machines", file=sys.stderr
