@@ -6,6 +6,7 @@ import argparse
 
 import numpy as np
 
+from tyrekit.checks import check
 from tyrekit.cli.common import Commands
 from tyrekit.io.tir import read_tir
 from tyrekit.views.key_figures import ALPHA_RANGE_DEG, KAPPA_RANGE, key_figures
@@ -28,7 +29,9 @@ def add_parser(commands: Commands) -> None:
         "info",
         help="summarise a property file: format, nominal figures, stiffnesses, peak friction",
         description="Summarise TIR: file format, FITTYP, TYRESIDE, FNOMIN, R0, slip stiffnesses and peak "
-        "friction at the nominal load, speed and pressure, defaulted parameters and reader warnings.",
+        "friction at the nominal load, speed and pressure, defaulted parameters, reader warnings, and the Magic "
+        "Formula's conditions (mu > 0, K_xkappa > 0, E <= 1, ...) the parameters break over the file's load and "
+        "camber range.",
         epilog=EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
@@ -71,5 +74,11 @@ def run(args: argparse.Namespace) -> int:
         f"warnings        {len(tyre.warnings)}",
     ]
     lines += [f"  {w}" for w in tyre.warnings]
+    failures = check(tyre)
+    lines.append(
+        f"conditions      {len(failures)} broken at F_z {params['FZMIN']:g} .. {params['FZMAX']:g} N, "
+        f"camber {params['CAMMIN']:g} .. {params['CAMMAX']:g} rad"
+    )
+    lines += [f"  {f}" for f in failures]
     print("\n".join(lines))
     return 0

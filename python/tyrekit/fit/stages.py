@@ -361,15 +361,18 @@ def _e_t_extremes(p: Mapping[str, float], lv: Levels) -> Array:
 
 CONSTRAINTS: Dict[str, Tuple[Tuple[str, Constraint], ...]] = {
     "fx0": (
+        ("C_x > 0 (4.E11)", lambda p, lv: np.full(len(lv.dfz), p["PCX1"])),
         ("mu_x > 0 (4.E12, 4.E13)", lambda p, lv: p["PDX1"] + p["PDX2"] * lv.dfz),
         ("K_xkappa > 0 (4.E15)", lambda p, lv: p["PKX1"] + p["PKX2"] * lv.dfz),
         ("E_x <= 1 (4.E14)", lambda p, lv: 1.0 - _e_x(p, lv)),
     ),
     "fy0": (
+        ("C_y > 0 (4.E21)", lambda p, lv: np.full(len(lv.dfz), p["PCY1"])),
         ("mu_y > 0 (4.E22, 4.E23)", lambda p, lv: p["PDY1"] + p["PDY2"] * lv.dfz),
         ("E_y <= 1 (4.E24)", lambda p, lv: 1.0 - _e_y(p, lv)),
     ),
     "mz0": (
+        ("C_t > 0 (4.E41)", lambda p, lv: np.full(len(lv.dfz), p["QCZ1"])),
         ("D_t > 0 (4.E42)", lambda p, lv: p["QDZ1"] + p["QDZ2"] * lv.dfz),
         ("B_t > 0 (4.E40)", lambda p, lv: p["QBZ1"] + p["QBZ2"] * lv.dfz + p["QBZ3"] * lv.dfz**2),
         ("E_t <= 1 (4.E44)", lambda p, lv: 1.0 - _e_t_extremes(p, lv)),
@@ -377,5 +380,6 @@ CONSTRAINTS: Dict[str, Tuple[Tuple[str, Constraint], ...]] = {
     "fx": (("E_xalpha <= 1 (4.E56)", lambda p, lv: 1.0 - (p["REX1"] + p["REX2"] * lv.dfz)),),
     "fy": (("E_ykappa <= 1 (4.E64)", lambda p, lv: 1.0 - (p["REY1"] + p["REY2"] * lv.dfz)),),
 }
-"""Per stage: (description, g(params, levels)) pairs; every element of g must be >= 0. Together with
-:data:`BOUNDS` these are all the physical constraints the fitter keeps."""
+"""Per stage: (description, g(params, levels)) pairs; every element of g must be >= 0 (the fitter's penalty), and
+> 0 where the description says so (:func:`tyrekit.checks.check`). Together with :data:`BOUNDS` these are all the
+physical constraints the fitter keeps; the shape factors' C > 0 also lie inside their bounds."""
