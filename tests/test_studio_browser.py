@@ -110,6 +110,7 @@ def test_2_a_short_fit_fills_the_rms_table(page: Any) -> None:
 def test_3_an_edit_moves_the_curve_and_undo_takes_it_back(page: Any) -> None:
     tab_of(page, "Explore")
     page.get_by_text(re.compile(r"^fitted .*0 edit\(s\)$")).wait_for()
+    page.get_by_text(re.compile("Magic Formula condition")).first.wait_for()
     page.get_by_label("parameter").fill("PDY1")
     page.get_by_label("parameter").press("Enter")
     page.get_by_label("value", exact=True).fill("2.5")
@@ -118,6 +119,10 @@ def test_3_an_edit_moves_the_curve_and_undo_takes_it_back(page: Any) -> None:
     row = page.locator(".tabulator-row:visible", has_text="PDY1").first
     assert "2.5" in [c.inner_text().strip() for c in row.locator(".tabulator-cell").all()]
     page.screenshot(path=str(SHOTS / "explore.png"), full_page=True)
+    page.get_by_label("value", exact=True).fill("-1")
+    page.get_by_role("button", name="Set", exact=True).click()
+    page.get_by_text(re.compile(r"mu_y > 0 \(4.E22, 4.E23\): fails")).first.wait_for()
+    page.get_by_role("button", name="Undo", exact=True).click()
     page.get_by_role("button", name="Undo", exact=True).click()
     page.get_by_text(re.compile(r"0 edit\(s\)$")).wait_for()
 

@@ -17,6 +17,7 @@ from bokeh.models import ColumnDataSource, LinearColorMapper
 from bokeh.palettes import Category10_10
 from bokeh.plotting import figure
 
+from tyrekit.checks import check
 from tyrekit.fit.stages import STAGE_NAMES
 from tyrekit.studio.session import DATA_SUFFIXES, TYRE_SUFFIXES, Message, Session
 
@@ -87,6 +88,7 @@ class Studio:
         reset_button = pn.widgets.Button(label="Reset to the fitted or opened values")
         reset_button.on_click(self._reset)
         self.tyre_title = pn.pane.Markdown("", sizing_mode="stretch_width")
+        self.conditions = pn.pane.Markdown("", sizing_mode="stretch_width")
         self.parameters = pn.widgets.Tabulator(
             _frame([]), disabled=True, show_index=False, pagination="local", page_size=15, sizing_mode="stretch_width"
         )
@@ -117,6 +119,7 @@ class Studio:
                     "Explore",
                     pn.Column(
                         self.tyre_title,
+                        self.conditions,
                         pn.Row(self.key, self.value, set_button, undo_button, reset_button, download),
                         self.slider,
                         pn.Row(*self._curve_figures()),
@@ -235,6 +238,13 @@ class Studio:
             out = tyre.steady_state(fnomin, kappa=kappa, alpha=math.radians(alpha), outputs=("fx", "fy"), limits=False)
             _replace(source, {"x": out.fy, "y": out.fx})
         self.tyre_title.object = f"### {s.tyre_name}: {tyre.format}, FNOMIN {fnomin:g} N, {len(s.history)} edit(s)"
+        failures = check(tyre)
+        self.conditions.object = (
+            f"**Magic Formula conditions broken** over F_z {tyre.params['FZMIN']:g} .. {tyre.params['FZMAX']:g} N: "
+            + "; ".join(str(f) for f in failures)
+            if failures
+            else "Every Magic Formula condition holds over the file's load and camber range."
+        )
         changed = sorted(k for k in tyre.params if tyre.params[k] != s.reference.params[k])
         keys = changed + sorted(set(tyre.params) - set(changed))
         if edited and keys == self.order:
