@@ -153,7 +153,7 @@ def overlap_offsets(data: Dataset) -> Tuple[Offset, ...]:
     side = dict(sweep_kinds(data)).get("side-slip", np.zeros(len(data), dtype=bool))
     with_side = [i for i in range(len(names)) if np.any(side & (files == i))]
     reference = with_side[0] if with_side else 0
-    keys = np.column_stack([np.round(data.get(c, 0.0) / width) for c, width in OVERLAP_BINS.items()] + [files])
+    keys = np.column_stack([np.round(data.get(c, 0.0) / width) for c, width in OVERLAP_BINS.items()])
     finite = np.all(np.isfinite(keys), axis=1)
     out: List[Offset] = []
     for index in range(len(names)):
@@ -178,12 +178,12 @@ def overlap_offsets(data: Dataset) -> Tuple[Offset, ...]:
 
 
 def _bin_differences(keys: Array, values: Array, finite: Array, files: Array, reference: int, other: int) -> Array:
-    """Per bin of ``keys`` (less the file column) held by both runs, the other run's mean less the reference's."""
+    """Per bin of ``keys`` held by both runs, the other run's mean less the reference's."""
     ok = finite & np.isfinite(values)
     means = []
     for index in (reference, other):
         inside = ok & (files == index)
-        bins, group = np.unique(keys[inside, :-1], axis=0, return_inverse=True)
+        bins, group = np.unique(keys[inside], axis=0, return_inverse=True)
         group = group.ravel()
         counts = np.bincount(group)
         sums = np.bincount(group, weights=values[inside])

@@ -229,11 +229,11 @@ class Dataset:
                     values = d[k]
                     if k == "t" and len(values):
                         values = values - values[0] + offset
-                elif k == "kappa" and longitudinal_force_ratio(d.channels) <= FREE_ROLLING_FX:
+                elif k == "kappa" and (ratio := longitudinal_force_ratio(d.channels)) <= FREE_ROLLING_FX:
                     values = np.zeros(len(d))
                     notes += (
                         f"{d.source}: no slip ratio; kappa = 0 filled in, |F_x| / F_z "
-                        f"({longitudinal_force_ratio(d.channels):.3g}, 95th percentile) says the wheel rolled freely",
+                        f"({ratio:.3g}, 95th percentile) says the wheel rolled freely",
                     )
                 else:
                     values = np.full(len(d), np.nan)

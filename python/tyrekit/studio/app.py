@@ -18,6 +18,7 @@ from bokeh.palettes import Category10_10
 from bokeh.plotting import figure
 
 from tyrekit.checks import check
+from tyrekit.fit.condition import levels_text
 from tyrekit.fit.stages import STAGE_NAMES
 from tyrekit.studio.session import DATA_SUFFIXES, TYRE_SUFFIXES, Message, Session
 
@@ -197,7 +198,11 @@ class Studio:
         data = s.conditioned()
         self.levels.value = _frame(
             [
-                {"file": level.source, "channel": level.channel, "levels": _levels_text(level.channel, level.levels)}
+                {
+                    "file": level.source,
+                    "channel": level.channel,
+                    "levels": levels_text(level.channel, np.array(level.levels)),
+                }
                 for level in (data.levels if data is not None else ())
             ]
         )
@@ -382,13 +387,6 @@ def _replace(source: ColumnDataSource, data: Dict[str, Any]) -> None:
 
 def _urgency(message: Message) -> int:
     return {"error": 0, "warning": 1}.get(message.level, 2)
-
-
-def _levels_text(channel: str, levels: Sequence[float]) -> str:
-    factor, unit = {"fz": (1.0, "N"), "gamma": (180 / math.pi, "deg"), "p": (1e-3, "kPa"), "vx": (3.6, "km/h")}.get(
-        channel, (1.0, "")
-    )
-    return ", ".join(f"{v * factor:.4g}" for v in levels) + f" {unit}"
 
 
 def _frame(rows: List[Dict[str, Any]]) -> Any:
