@@ -113,6 +113,13 @@ MODEL_INPUTS = ("fz", "kappa", "alpha", "gamma", "vx", "p")
 RUN_OFFSETS = ("mx",)
 """Stages whose residuals are compared less their mean per run (the least-squares zero offset of each run's
 transducer, docs/fitting.md#offsets)."""
+LATERAL_SIGNS = ("alpha", "fy", "mz")
+"""The channels whose signs differ between data taken in SAE lateral signs and ISO-W (camber and M_x keep theirs),
+reversed together when a compared tyre was fitted in the other signs (:func:`compare`)."""
+MIRRORED_GAIN = 1.5
+"""How many times smaller a compared tyre's F_y error must be in the other lateral signs for :func:`compare` to
+measure it in those: far from the few per cent by which the signs of an asymmetric tyre's offsets change a fit
+made in the right ones."""
 ALTERNATIVE_SAMPLES = 4000
 """Samples (an even subset of the stage's) on which the alternatives of a stage
 (:data:`tyrekit.fit.stages.ALTERNATIVES`) are fitted and compared; the chosen one is then fitted on all of the
@@ -449,6 +456,10 @@ def fit(
 def compare(result: FitResult, tyres: Mapping[str, Tyre]) -> FitResult:
     """The fit with other tyres measured beside it, on the same samples (:attr:`FitReport.compared`).
 
+    A tyre whose F_y error is :data:`MIRRORED_GAIN` times smaller with the signs of :data:`LATERAL_SIGNS`
+    reversed was fitted to data in the other lateral signs (docs/fitting.md#lateral-signs): it is measured in
+    those, its name in the report says so, and a :class:`~tyrekit.io.errors.DataWarning` gives both figures.
+
     Parameters
     ----------
     result : FitResult
@@ -461,9 +472,32 @@ def compare(result: FitResult, tyres: Mapping[str, Tyre]) -> FitResult:
     FitResult
         The same fit, its report with the tyres' measures per kind of sweep and channel.
     """
-    compared = tuple((name, assess(tyre, result.data, result.kappa_pure)[0]) for name, tyre in tyres.items())
-    report = replace(result.report, compared=result.report.compared + compared)
+    data = result.data
+    reversed_data = data.with_channels({c: -data[c] for c in LATERAL_SIGNS if c in data})
+    compared: List[Tuple[str, Tuple[StageMetrics, ...]]] = []
+    for name, tyre in tyres.items():
+        measures = assess(tyre, data, result.kappa_pure)[0]
+        mirrored = assess(tyre, reversed_data, result.kappa_pure)[0]
+        as_given, reversed_rms = _channel_rms(measures, "fy"), _channel_rms(mirrored, "fy")
+        if reversed_rms * MIRRORED_GAIN < as_given:
+            warnings.warn(
+                f"{name}: F_y RMS {as_given:.4g} N as given, {reversed_rms:.4g} N with slip angle, F_y and M_z of "
+                "the opposite sign: it was fitted to data in the other lateral signs and is compared in those "
+                "(docs/fitting.md#lateral-signs)",
+                DataWarning,
+                stacklevel=2,
+            )
+            name, measures = f"{name} (lateral signs reversed)", mirrored
+        compared.append((name, measures))
+    report = replace(result.report, compared=result.report.compared + tuple(compared))
     return replace(result, report=report)
+
+
+def _channel_rms(measures: Sequence[StageMetrics], channel: str) -> float:
+    """The RMS error of ``channel`` over all the groups of ``measures`` that measure it (NaN if none)."""
+    groups = [(m.rms, m.samples) for m in measures if m.channel == channel and m.samples]
+    total = sum(n for _, n in groups)
+    return math.sqrt(sum(r * r * n for r, n in groups) / total) if total else math.nan
 
 
 def _evaluable(data: Dataset) -> Dataset:
