@@ -20,7 +20,6 @@ Prints the sample counts, the wall time and cost of each stage, the total, and t
 from __future__ import annotations
 
 import argparse
-import sys
 import tempfile
 import time
 import warnings
@@ -34,10 +33,12 @@ from tyrekit import fit
 from tyrekit.fit.fitter import MAX_SAMPLES
 from tyrekit.fit.fitter import fit as run_fit
 from tyrekit.fit.quality import summarise
-from tyrekit.synthetic import rig_cornering, rig_drive_brake, synthetic_run  # noqa: E402
-
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
-from test_fit_rig import fs_tyre  # noqa: E402  (the Formula Student tyre of the rig tests, one definition)
+from tyrekit.synthetic import (  # noqa: E402
+    fs_tyre,  # noqa: E402
+    rig_cornering,
+    rig_drive_brake,
+    synthetic_run,
+)
 
 DEFAULT_TIR = Path(__file__).resolve().parent.parent / "examples" / "MagicFormula61_Parameters.tir"
 

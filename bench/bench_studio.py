@@ -17,19 +17,20 @@ import argparse
 import re
 import shutil
 import statistics
-import sys
 import tempfile
 import time
 from pathlib import Path
 from typing import Any, List
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
-from test_fit_rig import fs_tyre  # noqa: E402
 from tyrekit.io import write_ttc_mat  # noqa: E402
 from tyrekit.studio.app import Studio  # noqa: E402
 from tyrekit.studio.server import read_files, start  # noqa: E402
 from tyrekit.studio.session import Session  # noqa: E402
-from tyrekit.synthetic import rig_cornering, rig_drive_brake  # noqa: E402
+from tyrekit.synthetic import (  # noqa: E402
+    fs_tyre,  # noqa: E402
+    rig_cornering,
+    rig_drive_brake,
+)
 
 
 def edit(page: Any, count: int, value: float) -> float:

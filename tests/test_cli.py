@@ -158,3 +158,18 @@ def test_eval_unknown_output_is_one_line(tmp_path: Path) -> None:
         "eval", str(MF61), "-i", str(EXAMPLES / "points.csv"), "-o", str(tmp_path / "o.csv"), "--outputs", "fx,Mz"
     )
     assert_one_line_error(result, "--outputs", "unknown output 'Mz'", "fx, fy, fz")
+
+
+def test_example_data_writes_a_ttc_pair_the_fitter_reads(tmp_path: Path) -> None:
+    result = run("example-data", str(tmp_path / "ttc"), "--scale", "0.05")
+    assert result.returncode == 0, result.stderr
+    paths = [tmp_path / "ttc" / name for name in ("cornering.mat", "drivebrake.mat", "truth.tir")]
+    assert result.stdout.split() == [str(p) for p in paths]
+    from tyrekit.io import read_many
+
+    data = read_many(paths[:2])
+    # the free-rolling cornering run's SL of -0 is kept as kappa = 0 beside the drive/brake run's slip ratio
+    assert "kappa" in data and np.all(np.isfinite(data["kappa"]))
+    assert np.ptp(data["kappa"]) > 0.1 and np.ptp(np.degrees(data["alpha"])) > 15.0
+    assert tyrekit.read_tir(paths[2]).params["FNOMIN"] == 1100.0
+    assert_one_line_error(run("example-data", str(tmp_path), "--scale", "2"), "--scale 2", "(0, 1]")

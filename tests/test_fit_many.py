@@ -19,10 +19,13 @@ pytest.importorskip("scipy")
 pytest.importorskip("matplotlib")
 distributed = pytest.importorskip("distributed")
 from test_cli import run  # noqa: E402
-from test_fit_rig import fs_tyre  # noqa: E402
 from tyrekit import fit  # noqa: E402
 from tyrekit.programme import SUMMARY_FIGURES, fit_many, read_manifest, summary_header  # noqa: E402
-from tyrekit.synthetic import rig_cornering, rig_drive_brake  # noqa: E402
+from tyrekit.synthetic import (  # noqa: E402
+    fs_tyre,  # noqa: E402
+    rig_cornering,
+    rig_drive_brake,
+)
 
 SCALE = 0.05
 FRICTION = {"soft": 1.1, "hard": 0.9, "broken": 1.0}

@@ -14,12 +14,9 @@ from typing import Dict, List, Union
 import numpy as np
 import pytest
 
-import tyrekit
-from conftest import TIR_DATA
-
 pytest.importorskip("scipy")
 from tyrekit import fit  # noqa: E402
-from tyrekit.synthetic import rig, rig_cornering, rig_drive_brake  # noqa: E402
+from tyrekit.synthetic import fs_tyre, rig, rig_cornering, rig_drive_brake  # noqa: E402
 
 SCALE = 0.2
 CHANNELS = "ET V N SA IA RL RE P FX FY FZ MX MZ NFX NFY RST TSTI TSTC TSTO AMBTMP SR SL".split()
@@ -30,27 +27,6 @@ CORNERING_LOADS = [2730.0, 2200.0, 1640.0, 520.0, 2740.0, 1080.0]
 DRIVE_BRAKE_LOADS = [515.0, 1640.0, 2170.0, 2730.0]
 DRIVE_BRAKE_SLIP_ANGLES = [0.0, -2.4, -4.8]
 SPEED = 40.0 / 3.6
-
-
-def fs_tyre() -> tyrekit.Tyre:
-    """A Formula Student tyre: MFeval's FSAE defaults resized to a 16x7.5-10 on a 7 in rim, with a slip stiffness
-    that stays positive up to 3 kN, a stiffer cornering, some M_x, and radii with R_e - R_L about 1 % of R_L."""
-    tyre = tyrekit.read_tir(TIR_DATA / "FSAE_Defaults.tir")
-    changes = {
-        "UNLOADED_RADIUS": 0.2032,
-        "RIM_WIDTH": 0.1778,
-        "FNOMIN": 1100.0,
-        "VERTICAL_STIFFNESS": 150e3,
-        "PKX2": -10.0,
-        "PKY1": -60.0,
-        "QSX3": 0.02,
-        "DREFF": -0.15,
-        "BREFF": 100.0,
-        "FREFF": 1.0,
-    }
-    for name, value in changes.items():
-        tyre.params[name] = value
-    return tyre
 
 
 def blocks(et: np.ndarray) -> List[np.ndarray]:

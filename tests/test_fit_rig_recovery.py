@@ -25,10 +25,13 @@ import tyrekit
 pytest.importorskip("scipy")
 pytest.importorskip("matplotlib")
 from test_cli import run  # noqa: E402
-from test_fit_rig import fs_tyre  # noqa: E402
 from tyrekit import fit  # noqa: E402
 from tyrekit.fit.condition import sweep_kinds  # noqa: E402
-from tyrekit.synthetic import rig_cornering, rig_drive_brake  # noqa: E402
+from tyrekit.synthetic import (  # noqa: E402
+    fs_tyre,  # noqa: E402
+    rig_cornering,
+    rig_drive_brake,
+)
 
 SCALE = 0.2
 CORNERING_LOADS = [520.0, 1080.0, 1640.0, 2200.0, 2740.0]

@@ -23,7 +23,7 @@ from test_cli import run  # noqa: E402
 from ttc_files import LB, MPH, PSI, write_ttc_dat, write_ttc_mat  # noqa: E402
 from tyrekit import fit  # noqa: E402
 from tyrekit.fit.condition import domain_mask  # noqa: E402
-from tyrekit.fit.fitter import _outputs  # noqa: E402
+from tyrekit.fit.fitter import model_outputs  # noqa: E402
 from tyrekit.synthetic import synthetic_run  # noqa: E402
 
 TRUTH = TIR_DATA / "FSAE_Defaults.tir"
@@ -95,7 +95,7 @@ def test_fit_of_a_ttc_pair_reaches_the_noise(fitted_pair) -> None:
         assert len(samples) > 3000
         for channel in channels:
             errors = {
-                name: np.sqrt(np.mean((_outputs(tyre, samples, (channel,))[0] - samples[channel]) ** 2))
+                name: np.sqrt(np.mean((model_outputs(tyre, samples, (channel,))[0] - samples[channel]) ** 2))
                 for name, tyre in (("fitted", fitted), ("truth", truth))
             }
             assert errors["fitted"] < 1.02 * errors["truth"], (domain, channel, errors)

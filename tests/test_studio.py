@@ -17,10 +17,14 @@ import tyrekit
 
 pytest.importorskip("scipy")
 from test_cli import run  # noqa: E402
-from test_fit_rig import fs_tyre  # noqa: E402
+from tyrekit.checks import check  # noqa: E402
 from tyrekit.io import write_ttc_dat, write_ttc_mat  # noqa: E402
 from tyrekit.studio import Session  # noqa: E402
-from tyrekit.synthetic import rig_cornering, rig_drive_brake  # noqa: E402
+from tyrekit.synthetic import (  # noqa: E402
+    fs_tyre,  # noqa: E402
+    rig_cornering,
+    rig_drive_brake,
+)
 
 SCALE = 0.1
 
@@ -146,3 +150,62 @@ def test_a_fit_runs_in_the_background_and_can_be_cancelled(files: Dict[str, byte
 def test_the_command_line_names_the_studio() -> None:
     result = run("studio", "--help")
     assert result.returncode == 0 and "127.0.0.1" in result.stdout and "--no-browser" in result.stdout
+
+
+def test_a_block_is_measured_against_the_tyre_at_its_own_samples(files: Dict[str, bytes]) -> None:
+    session = Session()
+    for name in ("corner.mat", "drive.dat", "truth.tir"):
+        session.open(name, files[name])
+    by_file: Dict[str, int] = {}
+    for b in session.blocks():
+        by_file.setdefault(str(b["file"]), int(b["block"]))
+    for name, sweep, channel in (("corner.mat", "alpha", "fy"), ("drive.dat", "kappa", "fx")):
+        swept, slip, channels = session.block(by_file[name])
+        assert swept == sweep and np.ptp(slip) > (0.1 if sweep == "alpha" else 0.05)
+        measured, model = channels[channel]
+        # the tyre that made the rig-like data, at the block's measured inputs: off by the rig's artefacts only
+        assert np.sqrt(np.mean((model - measured) ** 2)) < 0.08 * np.max(np.abs(measured))
+    with pytest.raises(ValueError, match="no block 99999"):
+        session.block(99999)
+
+
+def test_checks_name_each_tyre_and_the_conditions_it_breaks(files: Dict[str, bytes]) -> None:
+    session = Session()
+    session.open("truth.tir", files["truth.tir"])
+    broken = files["truth.tir"].decode().replace("PDY1", "PDY1 = -1.0 $", 1).encode()
+    session.open("broken-mu.tir", broken)
+    rows = session.checks()
+    assert {r["tyre"] for r in rows} == {"broken-mu.tir (edited)", "truth.tir", "broken-mu.tir"}
+    truth = [r for r in rows if r["tyre"] == "truth.tir"]
+    assert [r["condition"] for r in truth] == ["every condition holds"]
+    assert any(r["condition"].startswith("mu_y > 0") for r in rows if r["tyre"] == "broken-mu.tir")
+
+
+def test_the_fit_is_compared_and_its_report_and_the_datasheet_export(files: Dict[str, bytes]) -> None:
+    session = Session()
+    with pytest.raises(ValueError, match="run a fit first"):
+        session.report_pdf()
+    assert session.datasheet_pdf().startswith(b"%PDF")
+    session.open("corner.mat", files["corner.mat"])
+    session.open("truth.tir", files["truth.tir"])
+    with pytest.raises(ValueError, match="not opened: other.tir"):
+        session.start_fit(["fy0"], compare_with=["other.tir"])
+    session.start_fit(["fy0"], compare_with=["truth.tir"])
+    assert wait(session) == "done", session.job
+    report = session.job.result.report  # type: ignore[union-attr]
+    assert [name for name, _ in report.compared] == ["truth.tir"]
+    assert session.report_pdf().startswith(b"%PDF")
+
+
+def test_a_fit_keeps_the_conditions_across_the_range_it_declares(tmp_path: Path) -> None:
+    # this pair's F_y0 and M_z0 fit, kept to the constraints at the data's load steps alone, broke E_y <= 1
+    # between the highest step and FZMAX and E_t <= 1 at FZMIN
+    truth = fs_tyre()
+    write_ttc_mat(rig_cornering(truth, seed=7, scale=SCALE), tmp_path / "corner.mat")
+    write_ttc_dat(rig_drive_brake(truth, seed=8, scale=SCALE), tmp_path / "drive.dat")
+    session = Session()
+    for name in ("corner.mat", "drive.dat"):
+        session.open(name, (tmp_path / name).read_bytes())
+    session.start_fit(["fy0", "mz0"])
+    assert wait(session) == "done", session.job
+    assert check(session.tyre) == ()

@@ -21,14 +21,21 @@ import tyrekit
 pytest.importorskip("scipy")
 pytest.importorskip("panel")
 playwright = pytest.importorskip("playwright.sync_api")
-from test_fit_rig import fs_tyre  # noqa: E402
 from tyrekit.io import write_ttc_dat, write_ttc_mat  # noqa: E402
 from tyrekit.studio.server import read_files, start  # noqa: E402
-from tyrekit.synthetic import rig_cornering, rig_drive_brake  # noqa: E402
+from tyrekit.synthetic import (  # noqa: E402
+    fs_tyre,  # noqa: E402
+    rig_cornering,
+    rig_drive_brake,
+)
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 SHOTS = Path(__file__).resolve().parent.parent / "build" / "studio"
 TIMEOUT = 180_000  # ms: a fit on a slow, busy machine
+SHOT_NAMES = ("data", "fit", "explore", "broken", "blocks", "check")
+"""The screenshots the tests take (SHOTS / f"{name}.png"), which docs/guide.md shows from docs/guide/
+(``bash scripts/guide-screenshots`` takes and copies them)."""
+GUIDE = Path(__file__).resolve().parent.parent / "docs" / "guide"
 
 
 @pytest.fixture(scope="module")
@@ -60,6 +67,12 @@ def page(studio: Tuple[str, Path]) -> Iterator[Any]:
         tab.get_by_text("Channels refused", exact=True).wait_for()
         yield tab
         browser.close()
+
+
+def test_0_the_guide_shows_every_screenshot_the_tests_take() -> None:
+    assert sorted(p.stem for p in GUIDE.glob("*.png")) == sorted(SHOT_NAMES)
+    guide = (GUIDE.parent / "guide.md").read_text(encoding="utf-8")
+    assert all(f"(guide/{name}.png)" in guide for name in SHOT_NAMES)
 
 
 def tab_of(page: Any, name: str) -> None:
@@ -159,3 +172,31 @@ def test_6_a_broken_file_is_a_message_and_the_page_goes_on(page: Any, studio: Tu
     page.get_by_text(re.compile("broken.mat: not a readable MAT")).wait_for()
     page.screenshot(path=str(SHOTS / "broken.png"), full_page=True)
     page.get_by_text("corner.mat").first.wait_for()
+
+
+def test_7_a_block_is_drawn_against_the_model_and_the_filters_narrow_the_list(page: Any) -> None:
+    tab_of(page, "Blocks")
+    page.get_by_text(re.compile(r"^block \d+, (alpha|kappa) sweep, \d+ samples: fx RMS")).wait_for()
+    blocks = page.get_by_label("block", exact=True)
+    every = blocks.locator("option").count()
+    loads = page.get_by_label("load [N]", exact=True)
+    loads.select_option(index=1)
+    playwright.expect(blocks.locator("option")).not_to_have_count(every)
+    assert 0 < blocks.locator("option").count() < every
+    page.screenshot(path=str(SHOTS / "blocks.png"), full_page=True)
+
+
+def test_8_the_check_panel_names_each_tyre(page: Any) -> None:
+    tab_of(page, "Check")
+    page.locator(".tabulator-row", has_text="(edited)").first.wait_for()
+    page.screenshot(path=str(SHOTS / "check.png"), full_page=True)
+
+
+def test_9_the_report_and_the_datasheet_download_as_pdf(page: Any, tmp_path: Path) -> None:
+    for panel, label in (("Fit", "Download the report (PDF)"), ("Explore", "Download the datasheet (PDF)")):
+        tab_of(page, panel)
+        with page.expect_download(timeout=TIMEOUT) as download:
+            page.get_by_role("button", name=label).click()
+        path = tmp_path / "file.pdf"
+        download.value.save_as(path)
+        assert path.read_bytes().startswith(b"%PDF"), label

@@ -12,11 +12,8 @@ from typing import Tuple
 
 import numpy as np
 
-from tyrekit.fit.stages import CONSTRAINTS, Levels
+from tyrekit.fit.stages import CONSTRAINTS, range_levels
 from tyrekit.tyre import Tyre
-
-CHECK_POINTS = 21
-"""Loads (and cambers) between the file's limits at which the conditions are evaluated."""
 
 
 @dataclass(frozen=True)
@@ -51,14 +48,7 @@ def check(tyre: Tyre) -> Tuple[Failure, ...]:
         One per condition broken; empty if every one holds.
     """
     p = tyre.params
-    fz0 = p["FNOMIN"] * p["LFZO"]
-    loads = np.linspace(max(p["FZMIN"], 0.0), max(p["FZMAX"], p["FZMIN"]), CHECK_POINTS)
-    levels = Levels(
-        dfz=(loads - fz0) / fz0,
-        gamma=np.linspace(p["CAMMIN"], p["CAMMAX"], CHECK_POINTS),
-        pressure=1,
-        speed=1,
-    )
+    loads, levels = range_levels(p)
     failures = []
     for stage in CONSTRAINTS.values():
         for condition, margin in stage:

@@ -1,4 +1,4 @@
-"""The example tyre shipped inside the package (the MFeval 4.0 MF 6.1 example file, BSD-3)."""
+"""The property files shipped inside the package (MFeval 4.0's MF 6.1 example and FSAE default files, BSD-3)."""
 
 from __future__ import annotations
 
@@ -9,6 +9,8 @@ from tyrekit.tyre import Tyre
 
 EXAMPLE_TIR = "MagicFormula61_Parameters.tir"
 """File name of the bundled example property file (licence: data/LICENSE-MFeval-examples.txt)."""
+FSAE_TIR = "FSAE_Defaults.tir"
+"""File name of the bundled FSAE default set, the base of :func:`tyrekit.synthetic.fs_tyre` (same licence)."""
 
 
 def example_tyre() -> Tyre:
@@ -19,5 +21,21 @@ def example_tyre() -> Tyre:
     Tyre
         A new tyre each call (changes to one do not affect the next).
     """
-    text = files("tyrekit").joinpath("data").joinpath(EXAMPLE_TIR).read_text(encoding="utf-8")
-    return parse_tir(text, source=EXAMPLE_TIR)
+    return bundled_tyre(EXAMPLE_TIR)
+
+
+def bundled_tyre(name: str) -> Tyre:
+    """A property file of the package data, read.
+
+    Parameters
+    ----------
+    name : str
+        Its file name (:data:`EXAMPLE_TIR`, :data:`FSAE_TIR`).
+
+    Returns
+    -------
+    Tyre
+        A new tyre each call.
+    """
+    text = files("tyrekit").joinpath("data").joinpath(name).read_text(encoding="utf-8")
+    return parse_tir(text, source=name)

@@ -8,10 +8,10 @@ import warnings
 from typing import NoReturn, Optional, Sequence, TextIO, Type, Union
 
 from tyrekit._core import TirError
-from tyrekit.cli import curve, datasheet, demo, evaluate, fit, fit_many, fmu, info, plot, studio
+from tyrekit.cli import curve, datasheet, demo, evaluate, example_data, fit, fit_many, fmu, info, plot, studio
 from tyrekit.cli.common import EXIT_USER_ERROR, PROG, UserError, one_line
 
-COMMANDS = (evaluate, info, datasheet, plot, demo, fit, fit_many, curve, fmu, studio)
+COMMANDS = (evaluate, info, datasheet, plot, demo, example_data, fit, fit_many, curve, fmu, studio)
 """The command modules, in the order of ``tyrekit --help``."""
 
 EPILOG = """\

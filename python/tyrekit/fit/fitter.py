@@ -50,6 +50,7 @@ from tyrekit.fit.stages import (
     Constraint,
     Levels,
     Stage,
+    range_levels,
     stage,
 )
 from tyrekit.fit.start import generic_start, seeds_for, set_ranges
@@ -70,6 +71,10 @@ MIN_SAMPLES = 50
 """A stage with fewer samples than this is skipped."""
 PENALTY_WEIGHT = 30.0
 """Weight of a constraint violation, per unit violation, relative to one sample's scaled residual x sqrt(n)."""
+PENALTY_MARGIN = 1e-5
+"""The margin g >= PENALTY_MARGIN the penalty asks of every constraint: a penalty settles where it balances the
+fit's pull, a little inside what it penalises (E_t at 1 + 1e-6 on the rig-like pair with a margin of 0), and the
+conditions (:func:`tyrekit.checks.check`) ask for g >= 0 exactly."""
 DIFF_STEP = 1e-6
 """Relative forward-difference step of the Jacobian (absolute below |x| = 0.1)."""
 FTOL = 1e-7
@@ -210,7 +215,8 @@ class FitResult:
             max(
                 np.nanmax(np.abs(a - b)) if a.size else 0.0
                 for a, b in zip(
-                    _outputs(self.tyre, self.data, ("fx", "fy", "mz")), _outputs(again, self.data, ("fx", "fy", "mz"))
+                    model_outputs(self.tyre, self.data, ("fx", "fy", "mz")),
+                    model_outputs(again, self.data, ("fx", "fy", "mz")),
                 )
             )
         )
@@ -244,7 +250,24 @@ class _Inputs:
         return tyre.evaluate_variants(names, values, *self.columns, options=FIT_OPTIONS, outputs=channels)
 
 
-def _outputs(tyre: Tyre, data: Dataset, channels: Sequence[str]) -> List[Array]:
+def model_outputs(tyre: Tyre, data: Dataset, channels: Sequence[str]) -> List[Array]:
+    """The model's ``channels`` at every sample of ``data``, as the fit evaluates them (MF-Tyre forms, limits off;
+    speed and pressure the tyre's LONGVL and INFLPRES where the data have none).
+
+    Parameters
+    ----------
+    tyre : Tyre
+        The tyre.
+    data : Dataset
+        The samples (``fz`` and whichever of kappa, alpha, gamma, vx, p they have).
+    channels : sequence of str
+        Output names ("fx", "fy", "mz", ...).
+
+    Returns
+    -------
+    list of numpy.ndarray
+        One array per channel, a value per sample.
+    """
     table = _Inputs(data, tyre).evaluate(tyre, channels)
     return [table[:, j] for j in range(len(channels))]
 
@@ -409,7 +432,7 @@ def fit(
                 channel = stage(name).channel
                 found = run_constants(
                     dataset,
-                    dataset[channel] - _outputs(tyre, dataset, (channel,))[0],
+                    dataset[channel] - model_outputs(tyre, dataset, (channel,))[0],
                     channel,
                     f"the constant of the run's {channel}, fitted with the {name} stage",
                 )
@@ -426,7 +449,7 @@ def fit(
                 st,
                 dataset,
                 domain_mask(dataset, st.domain, alpha_pure, kappa_pure),
-                lambda d, c: _outputs(tyre, d, (c,))[0],
+                lambda d, c: model_outputs(tyre, d, (c,))[0],
             )
         )
         summary, worst = assess(tyre, dataset, kappa_pure)
@@ -630,7 +653,8 @@ def _refine(settings: _Settings, tyre: Tyre, dataset: Dataset, outcomes: Sequenc
     every channel of :data:`REFINE_TARGETS` on every sample (an even subset of at most ``settings.max_samples``), each
     group of (kind of sweep, channel) weighted by 1 / (its RMS error at the start x sqrt(its samples)), so
     that each group counts the same and the cost is the sum of the groups' relative mean squares: the fit cannot
-    buy F_x with M_z. Every stage's constraints hold, at the levels of all the data (docs/fitting.md#refinement).
+    buy F_x with M_z. Every stage's constraints hold, at the levels of all the data and across the file's load
+    and camber range (docs/fitting.md#refinement).
     """
     clock = time.perf_counter()
     title = "all force and moment parameters together"
@@ -653,7 +677,7 @@ def _refine(settings: _Settings, tyre: Tyre, dataset: Dataset, outcomes: Sequenc
         )
     data = _even_subset(dataset, settings.max_samples)
     channels = [c for c in dict.fromkeys(c for _, targets in REFINE_TARGETS for c in targets) if c in data]
-    model = dict(zip(channels, _outputs(tyre, data, channels)))
+    model = dict(zip(channels, model_outputs(tyre, data, channels)))
     groups: List[Tuple[str, Mask, float]] = []
     for kind, mask in sweep_kinds(data):
         for channel in dict(REFINE_TARGETS)[kind]:
@@ -941,7 +965,12 @@ class _Problem:
         self.tyre = tyre
         self.params = tyre.params
         self.free = free
-        self.levels = levels
+        ranged = range_levels(tyre.params)[1]
+        self.levels = replace(
+            levels, dfz=np.concatenate([levels.dfz, ranged.dfz]), gamma=np.concatenate([levels.gamma, ranged.gamma])
+        )
+        """The data's load and camber steps, and the file's range that :func:`tyrekit.checks.check` checks: the
+        constraints hold at both (docs/fitting.md#refinement)."""
         self.limits = [bounds.get(k, (-math.inf, math.inf)) for k in free]
         self.inputs = _Inputs(data, tyre)
         self.channels = list(dict.fromkeys(channel for channel, _ in targets))
@@ -999,7 +1028,7 @@ class _Problem:
         r = np.where(np.isfinite(r), r, 10.0)
         if self.constraints:
             g = np.concatenate([np.ravel(c(params, self.levels)) for _, c in self.constraints])
-            r = np.concatenate([r, self.penalty * np.minimum(g, 0.0)])
+            r = np.concatenate([r, self.penalty * np.minimum(g - PENALTY_MARGIN, 0.0)])
         return r
 
     def cost(self, x: Array) -> float:
@@ -1120,4 +1149,4 @@ def assess(
     worst : tuple of WorstBlock
         The worst blocks.
     """
-    return summarise(free_rolling(dataset, kappa_pure), lambda d, c: _outputs(tyre, d, (c,))[0])
+    return summarise(free_rolling(dataset, kappa_pure), lambda d, c: model_outputs(tyre, d, (c,))[0])

@@ -333,6 +333,32 @@ class Levels:
         return tuple(r for r in NEEDS.get(key, ()) if self.count(r[:-1]) < int(r[-1]))
 
 
+RANGE_POINTS = 21
+"""Loads (and cambers) across a file's range at which :func:`range_levels` puts the conditions."""
+
+
+def range_levels(params: Mapping[str, float]) -> Tuple[Array, Levels]:
+    """The loads and cambers at which a file's conditions are checked (:func:`tyrekit.checks.check`) and the
+    fitter keeps its constraints: :data:`RANGE_POINTS` of each across FZMIN .. FZMAX and CAMMIN .. CAMMAX.
+
+    Parameters
+    ----------
+    params : Mapping[str, float]
+        The tyre's parameters.
+
+    Returns
+    -------
+    loads : numpy.ndarray
+        The loads [N].
+    levels : Levels
+        Those loads as (F_z - F_z0') / F_z0' (4.E2a), and the cambers [rad].
+    """
+    fz0 = params["FNOMIN"] * params["LFZO"]
+    loads = np.linspace(max(params["FZMIN"], 0.0), max(params["FZMAX"], params["FZMIN"]), RANGE_POINTS)
+    gamma = np.linspace(params["CAMMIN"], params["CAMMAX"], RANGE_POINTS)
+    return loads, Levels(dfz=(loads - fz0) / fz0, gamma=gamma, pressure=1, speed=1)
+
+
 Constraint = Callable[[Mapping[str, float], Levels], Array]
 
 _SIGNS = np.array([-1.0, 1.0])

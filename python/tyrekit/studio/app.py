@@ -20,7 +20,7 @@ from bokeh.plotting import figure
 from tyrekit.checks import check
 from tyrekit.fit.condition import levels_text
 from tyrekit.fit.stages import STAGE_NAMES
-from tyrekit.studio.session import DATA_SUFFIXES, TYRE_SUFFIXES, Message, Session
+from tyrekit.studio.session import BLOCK_CHANNELS, DATA_SUFFIXES, TYRE_SUFFIXES, Message, Session
 
 TIME_CHANNELS: Tuple[Tuple[str, str, float], ...] = (
     ("fz", "F_z [N]", 1.0),
@@ -44,6 +44,11 @@ CURVES: Tuple[Tuple[str, str, str, str], ...] = (
     ("fx", "kappa", "F_x [N] against slip ratio", "slip ratio [-]"),
 )
 """The model views: (output, slip, title, x label)."""
+OVERLAYS = 4
+"""The most other tyres drawn beside the edited one in each model view."""
+FILTERS: Tuple[Tuple[str, str], ...] = (("fz", "load [N]"), ("gamma_deg", "camber [deg]"), ("p_kpa", "pressure [kPa]"))
+"""The nominal conditions the blocks view filters by: (column of :meth:`Session.blocks`, label)."""
+ANY = "any"
 
 
 class Studio:
@@ -68,6 +73,10 @@ class Studio:
         self.time_sources = {c: ColumnDataSource({"x": [], "y": [], "block": []}) for c, _, _ in TIME_CHANNELS}
         self.stages = pn.widgets.CheckButtonGroup(label="stages", options=list(STAGE_NAMES), value=list(STAGE_NAMES))
         self.from_edited = pn.widgets.Checkbox(label="start from the tyre in Explore", value=False)
+        self.compare_with = pn.widgets.MultiChoice(label="measure beside the fit (property files opened)", options=[])
+        self.report_download = pn.widgets.FileDownload(
+            callback=self._report_file, filename="fit-report.pdf", label="Download the report (PDF)", disabled=True
+        )
         self.run_button = pn.widgets.Button(label="Run fit", color="primary")
         self.run_button.on_click(self._run_fit)
         self.cancel_button = pn.widgets.Button(label="Cancel", color="warning", disabled=True)
@@ -76,7 +85,7 @@ class Studio:
         self.rms = pn.widgets.Tabulator(_frame([]), disabled=True, show_index=False, sizing_mode="stretch_width")
         self.fit_notes = pn.pane.Markdown("", sizing_mode="stretch_width")
         self.key = pn.widgets.AutocompleteInput(
-            name="parameter", options=sorted(self.session.tyre.params), case_sensitive=False, min_characters=1
+            label="parameter", options=sorted(self.session.tyre.params), case_sensitive=False, min_characters=1
         )
         self.value = pn.widgets.TextInput(label="value", placeholder="a number")
         self.slider = pn.widgets.FloatSlider(label="or drag", start=0.0, end=1.0, step=0.01, value=0.5, disabled=True)
@@ -101,6 +110,38 @@ class Studio:
         self.measured_sources = {(o, s): ColumnDataSource({"x": [], "y": []}) for o, s, _, _ in CURVES}
         self.ellipse_sources = [ColumnDataSource({"x": [], "y": []}) for _ in ELLIPSE_ALPHAS_DEG]
         download = pn.widgets.FileDownload(callback=self._tir_file, filename="tyrekit.tir", label="Download .tir")
+        sheet = pn.widgets.FileDownload(
+            callback=self._datasheet_file, filename="datasheet.pdf", label="Download the datasheet (PDF)"
+        )
+        self.overlay = pn.widgets.MultiChoice(
+            label="other tyres, drawn dashed at FNOMIN", options=[], max_items=OVERLAYS
+        )
+        self.overlay.param.watch(lambda _: self.refresh_tyre(), "value")
+        self.overlay_sources = {
+            (o, s): [ColumnDataSource({"x": [], "y": []}) for _ in range(OVERLAYS)] for o, s, _, _ in CURVES
+        }
+        self.filters = {
+            column: pn.widgets.Select(label=label, options=[ANY], value=ANY, width=140) for column, label in FILTERS
+        }
+        for widget in self.filters.values():
+            widget.param.watch(lambda _: self._list_blocks(), "value")
+        self.block_choice = pn.widgets.Select(label="block", options=[], width=420)
+        self.block_choice.param.watch(lambda _: self._draw_block(), "value")
+        self.block_title = pn.pane.Markdown("", sizing_mode="stretch_width")
+        self.block_sources = {
+            c: (ColumnDataSource({"x": [], "y": []}), ColumnDataSource({"x": [], "y": []})) for c in BLOCK_CHANNELS
+        }
+        self.block_figures = [
+            figure(title=f"{c}: measured (points), model (line)", height=280, width=420, toolbar_location="right")
+            for c in BLOCK_CHANNELS
+        ]
+        for fig, c in zip(self.block_figures, BLOCK_CHANNELS):
+            measured, model = self.block_sources[c]
+            fig.scatter("x", "y", source=measured, color="#888888", size=3)
+            fig.line("x", "y", source=model, color=Category10_10[0], line_width=2)
+        self.check_table = pn.widgets.Tabulator(
+            _frame([]), disabled=True, show_index=False, sizing_mode="stretch_width"
+        )
         self.layout = pn.Column(
             pn.pane.Markdown("# tyrekit studio", margin=(0, 10)),
             self.alerts,
@@ -110,7 +151,8 @@ class Studio:
                     "Fit",
                     pn.Column(
                         pn.Row(self.stages),
-                        pn.Row(self.from_edited, self.run_button, self.cancel_button),
+                        pn.Row(self.from_edited, self.compare_with),
+                        pn.Row(self.run_button, self.cancel_button, self.report_download),
                         self.progress,
                         self.rms,
                         self.fit_notes,
@@ -121,10 +163,30 @@ class Studio:
                     pn.Column(
                         self.tyre_title,
                         self.conditions,
-                        pn.Row(self.key, self.value, set_button, undo_button, reset_button, download),
+                        pn.Row(self.key, self.value, set_button, undo_button, reset_button),
                         self.slider,
+                        pn.Row(self.overlay, download, sheet),
                         pn.Row(*self._curve_figures()),
                         self.parameters,
+                    ),
+                ),
+                (
+                    "Blocks",
+                    pn.Column(
+                        pn.pane.Markdown("Measured against the edited tyre, one condition block at a time:"),
+                        pn.Row(*self.filters.values(), self.block_choice),
+                        self.block_title,
+                        pn.Row(*[pn.pane.Bokeh(f) for f in self.block_figures]),
+                    ),
+                ),
+                (
+                    "Check",
+                    pn.Column(
+                        pn.pane.Markdown(
+                            "The Magic Formula's conditions (C > 0, mu > 0, E <= 1, K_xkappa > 0, ...) over each "
+                            "tyre's own load and camber range (FZMIN .. FZMAX, CAMMIN .. CAMMAX):"
+                        ),
+                        self.check_table,
                     ),
                 ),
                 dynamic=True,
@@ -169,6 +231,8 @@ class Studio:
             fig.scatter("x", "y", source=self.measured_sources[output, sweep], color="#bbbbbb", size=2)
             for source, colour, factor in zip(self.curve_sources[output, sweep], Category10_10, LOAD_FACTORS):
                 fig.line("x", "y", source=source, color=colour, line_width=2, legend_label=f"{factor:g} FNOMIN")
+            for source, colour in zip(self.overlay_sources[output, sweep], Category10_10[len(LOAD_FACTORS) :]):
+                fig.line("x", "y", source=source, color=colour, line_width=2, line_dash="dashed")
             fig.legend.location = "top_left"
             panes.append(pn.pane.Bokeh(fig))
         fig = figure(title="F_x against F_y, slip-ratio sweeps", height=300, width=380, x_axis_label="F_y [N]")
@@ -208,6 +272,12 @@ class Studio:
         )
         blocks = s.blocks()
         self.leave_out.options = [str(b["block"]) for b in blocks]
+        names = list(s.tyres)
+        self.compare_with.options = names
+        self.overlay.options = names
+        for column, widget in self.filters.items():
+            widget.options = [ANY] + [f"{v:g}" for v in sorted({float(b[column]) for b in blocks})]
+        self._list_blocks()
         if data is not None:
             step = max(1, len(data) // TIME_POINTS)
             part = data.select(np.arange(0, len(data), step))
@@ -238,6 +308,16 @@ class Studio:
             x = np.degrees(slip) if sweep == "alpha" else slip
             for source, values in zip(self.curve_sources[output, sweep], curves):
                 _replace(source, {"x": x, "y": values})
+        others = [s.tyres[name] for name in self.overlay.value if name in s.tyres]
+        for output, sweep, _, _ in CURVES:
+            for i, source in enumerate(self.overlay_sources[output, sweep]):
+                if i < len(others):
+                    slip, (values,) = s.curves(sweep, output, [others[i].params["FNOMIN"]], others[i])
+                    _replace(source, {"x": np.degrees(slip) if sweep == "alpha" else slip, "y": values})
+                else:
+                    _replace(source, {"x": [], "y": []})
+        self.check_table.value = _frame(s.checks())
+        self._draw_block()
         kappa = np.linspace(-0.3, 0.3, 200)
         for source, alpha in zip(self.ellipse_sources, ELLIPSE_ALPHAS_DEG):
             out = tyre.steady_state(fnomin, kappa=kappa, alpha=math.radians(alpha), outputs=("fx", "fy"), limits=False)
@@ -276,6 +356,46 @@ class Studio:
             part = data.select(np.arange(0, len(data), max(1, len(data) // TIME_POINTS)))
             x = np.degrees(part[sweep]) if sweep == "alpha" else part[sweep]
             _replace(source, {"x": x, "y": part[output]})
+
+    def _list_blocks(self) -> None:
+        """List the blocks whose nominal conditions pass the filters (kept ones only)."""
+        chosen = {c: w.value for c, w in self.filters.items() if w.value != ANY}
+        rows = [
+            b for b in self.session.blocks() if b["kept"] and all(f"{float(b[c]):g}" == v for c, v in chosen.items())
+        ]
+        labels = {
+            f"{b['block']}: {b['file']}, {b['fz']:g} N, {b['gamma_deg']:g} deg, {b['p_kpa']:g} kPa, "
+            f"{b['samples']} samples": b["block"]
+            for b in rows
+        }
+        self.block_choice.options = labels
+        if labels and self.block_choice.value not in labels.values():
+            self.block_choice.value = next(iter(labels.values()))
+        self._draw_block()
+
+    def _draw_block(self) -> None:
+        number = self.block_choice.value
+        if number is None or not self.block_choice.options:
+            for measured, model in self.block_sources.values():
+                _replace(measured, {"x": [], "y": []})
+                _replace(model, {"x": [], "y": []})
+            self.block_title.object = "no block (open a measurement file, or loosen the filters)"
+            return
+        sweep, slip, channels = self.session.block(int(number))
+        x = np.degrees(slip) if sweep == "alpha" else slip
+        order = np.argsort(x, kind="stable")
+        label = "slip angle [deg]" if sweep == "alpha" else "slip ratio [-]"
+        for fig, c in zip(self.block_figures, BLOCK_CHANNELS):
+            measured, model = self.block_sources[c]
+            fig.xaxis.axis_label = label
+            if c in channels:
+                _replace(measured, {"x": x, "y": channels[c][0]})
+                _replace(model, {"x": x[order], "y": channels[c][1][order]})
+            else:
+                _replace(measured, {"x": [], "y": []})
+                _replace(model, {"x": [], "y": []})
+        errors = [f"{c} RMS {float(np.sqrt(np.nanmean((m - d) ** 2))):.4g}" for c, (d, m) in channels.items()]
+        self.block_title.object = f"**block {number}**, {sweep} sweep, {len(x)} samples: " + ", ".join(errors)
 
     def show_messages(self) -> None:
         """Show the session's last messages, errors first."""
@@ -341,7 +461,7 @@ class Studio:
 
     def _run_fit(self, _: Any) -> None:
         try:
-            self.session.start_fit(self.stages.value, self.from_edited.value)
+            self.session.start_fit(self.stages.value, self.from_edited.value, self.compare_with.value)
         except ValueError as e:
             self.session.messages.append(Message("error", f"fit: {e}"))
             self.show_messages()
@@ -370,12 +490,19 @@ class Studio:
             self.rms.value = _frame([dict(zip(rows[0], r)) for r in rows[1:]])
             notes = [f"- warning: {w}" for w in job.warnings] + [f"- {n}" for n in report.notes[:40]]
             self.fit_notes.object = "\n".join(notes)
+            self.report_download.disabled = False
             self.refresh_data()
         self.refresh_tyre()
         self.show_messages()
 
     def _tir_file(self) -> io.StringIO:
         return io.StringIO(self.session.tir_text())
+
+    def _report_file(self) -> io.BytesIO:
+        return io.BytesIO(self.session.report_pdf())
+
+    def _datasheet_file(self) -> io.BytesIO:
+        return io.BytesIO(self.session.datasheet_pdf())
 
 
 def _replace(source: ColumnDataSource, data: Dict[str, Any]) -> None:

@@ -8,8 +8,10 @@ read once); no request names a path on the machine.
 
 from __future__ import annotations
 
+import io
 import math
 import os
+import tempfile
 import threading
 import time
 import warnings
@@ -37,6 +39,10 @@ MAX_FILE_BYTES = 200 * 2**20
 """The largest file a session takes [bytes]."""
 CURVE_POINTS = 200
 """Points of each model curve."""
+SWEPT_KAPPA = 0.02
+"""A block whose |kappa| reaches beyond this is a slip-ratio sweep (else a side-slip sweep), for its view."""
+BLOCK_CHANNELS = ("fx", "fy", "mz")
+"""The channels of a block's view, measured and modelled."""
 
 
 class Cancelled(Exception):
@@ -98,6 +104,8 @@ class Session:
         """Condition blocks of the conditioned data left out of the fit and the views."""
         self.messages: List[Message] = []
         self.job: Optional[FitJob] = None
+        self.result: Optional[object] = None
+        """The :class:`tyrekit.fit.FitResult` of the last fit that ended, for its report."""
         self._conditioned: Optional[Dataset] = None
         self._lock = threading.Lock()
 
@@ -341,6 +349,104 @@ class Session:
         values = np.asarray(getattr(result, output)).reshape(len(loads), CURVE_POINTS)
         return slip, list(values)
 
+    def block(self, number: int) -> Tuple[str, Array, Dict[str, Tuple[Array, Array]]]:
+        """One condition block, measured and modelled by the edited tyre at the block's own samples (load, slips,
+        camber, pressure and speed as measured).
+
+        Parameters
+        ----------
+        number : int
+            The block (:meth:`blocks`).
+
+        Returns
+        -------
+        sweep : str
+            The slip swept: "kappa" if |kappa| reaches beyond :data:`SWEPT_KAPPA`, else "alpha".
+        slip : numpy.ndarray
+            Its values [rad or -], in the order measured.
+        channels : dict
+            Per channel of :data:`BLOCK_CHANNELS` the data have: (measured, model).
+
+        Raises
+        ------
+        ValueError
+            Without data, or for a block that is not there.
+        """
+        from tyrekit.fit.fitter import model_outputs
+
+        data = self.conditioned()
+        if data is None or not np.any(data["block"] == number):
+            raise ValueError(f"no block {number}")
+        part = data.select(data["block"] == number)
+        kappa = part.get("kappa", 0.0)
+        sweep = "kappa" if np.nanmax(np.abs(kappa)) > SWEPT_KAPPA else "alpha"
+        channels = [c for c in BLOCK_CHANNELS if c in part]
+        model = model_outputs(self.tyre, part, channels)
+        return sweep, part.get(sweep, 0.0), {c: (part[c], m) for c, m in zip(channels, model)}
+
+    def checks(self) -> List[Dict[str, str]]:
+        """The Magic Formula conditions that the edited tyre and every property file opened break over the file's
+        own load and camber range (:func:`tyrekit.checks.check`).
+
+        Returns
+        -------
+        list of dict
+            ``tyre``, ``range``, ``condition``, ``worst``, ``where``: a row per condition broken, or one row
+            saying that every condition holds.
+        """
+        from tyrekit.checks import check
+
+        rows: List[Dict[str, str]] = []
+        for name, tyre in [(f"{self.tyre_name} (edited)", self.tyre)] + list(self.tyres.items()):
+            p = tyre.params
+            span = (
+                f"F_z {p['FZMIN']:g} .. {p['FZMAX']:g} N, camber {math.degrees(p['CAMMIN']):.3g} .. "
+                f"{math.degrees(p['CAMMAX']):.3g} deg"
+            )
+            failures = check(tyre)
+            rows += [
+                {"tyre": name, "range": span, "condition": f.condition, "worst": f"{f.worst:.4g}", "where": f.where}
+                for f in failures
+            ] or [{"tyre": name, "range": span, "condition": "every condition holds", "worst": "", "where": ""}]
+        return rows
+
+    def report_pdf(self) -> bytes:
+        """The last fit's report (:func:`tyrekit.views.fit_report.write_pdf`) as PDF bytes.
+
+        Returns
+        -------
+        bytes
+            The PDF.
+
+        Raises
+        ------
+        ValueError
+            Before a fit has ended.
+        """
+        from tyrekit.views.fit_report import write_pdf
+
+        if self.result is None:
+            raise ValueError("run a fit first: the report is the fit's")
+        with tempfile.TemporaryDirectory(prefix="tyrekit-studio-") as folder:
+            path = os.path.join(folder, "report.pdf")
+            write_pdf(self.result, path)  # type: ignore[arg-type]
+            with open(path, "rb") as f:
+                return f.read()
+
+    def datasheet_pdf(self) -> bytes:
+        """The edited tyre's one-page datasheet (:func:`tyrekit.views.plot.datasheet`) as PDF bytes.
+
+        Returns
+        -------
+        bytes
+            The PDF.
+        """
+        from tyrekit.views.plot import datasheet
+
+        out = io.BytesIO()
+        datasheet(self.tyre, self.tyre_name).savefig(out, format="pdf")
+        return out.getvalue()
+
     def tir_text(self) -> str:
         """The edited tyre as a .tir file, read back to check that it gives the same forces.
 
@@ -367,7 +473,9 @@ class Session:
 
     # -- the fit -----------------------------------------------------------------------------------------------
 
-    def start_fit(self, stages: Sequence[str], start_from_edited: bool = False) -> FitJob:
+    def start_fit(
+        self, stages: Sequence[str], start_from_edited: bool = False, compare_with: Sequence[str] = ()
+    ) -> FitJob:
         """Fit the kept samples in a background thread; :attr:`job` follows it.
 
         Parameters
@@ -376,6 +484,9 @@ class Session:
             Stage names (:data:`tyrekit.fit.stages.STAGE_NAMES`).
         start_from_edited : bool
             Start from the edited tyre instead of the fitter's own start sized from the data.
+        compare_with : sequence of str
+            Property files opened (:attr:`tyres`) measured beside the fit on the same samples
+            (:func:`tyrekit.fit.compare`).
 
         Returns
         -------
@@ -385,7 +496,7 @@ class Session:
         Raises
         ------
         ValueError
-            Without measurement data, while another fit runs, or for an unknown stage.
+            Without measurement data, while another fit runs, for an unknown stage or a tyre not opened.
         """
         from tyrekit.fit.fitter import check_options
 
@@ -395,9 +506,15 @@ class Session:
         if self.job is not None and self.job.state == "running":
             raise ValueError("a fit is running: wait for it or cancel it")
         check_options(list(stages))
+        missing = [name for name in compare_with if name not in self.tyres]
+        if missing:
+            raise ValueError(f"not opened: {', '.join(missing)}")
         job = FitJob(tuple(stages))
         start = _copy(self.tyre) if start_from_edited else None
-        job.thread = threading.Thread(target=self._fit, args=(job, data, start), daemon=True, name="tyrekit-fit")
+        others = {name: self.tyres[name] for name in compare_with}
+        job.thread = threading.Thread(
+            target=self._fit, args=(job, data, start, others), daemon=True, name="tyrekit-fit"
+        )
         self.job = job
         job.thread.start()
         return job
@@ -407,8 +524,8 @@ class Session:
         if self.job is not None:
             self.job.cancel.set()
 
-    def _fit(self, job: FitJob, data: Dataset, start: Optional[Tyre]) -> None:
-        from tyrekit.fit.fitter import Progress, fit
+    def _fit(self, job: FitJob, data: Dataset, start: Optional[Tyre], others: Dict[str, Tyre]) -> None:
+        from tyrekit.fit.fitter import Progress, compare, fit
 
         def progress(event: Progress) -> None:
             if job.cancel.is_set():
@@ -420,12 +537,15 @@ class Session:
             with warnings.catch_warnings(record=True) as caught:
                 warnings.simplefilter("always")
                 result = fit(data, start=start, stages=job.stages, progress=progress)
+                if others:
+                    result = compare(result, others)
             job.warnings = tuple(dict.fromkeys(str(w.message) for w in caught))
             name = f"fitted {time.strftime('%H:%M:%S')}.tir"
             with self._lock:
                 self.tyres[name] = result.tyre
                 self.use_tyre(name)
             job.result = result
+            self.result = result
             job.state = "done"
         except Cancelled:
             job.state = "cancelled"

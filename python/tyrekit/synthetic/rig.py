@@ -199,6 +199,38 @@ DRIVE_BRAKE = Protocol(
 """The drive/brake run."""
 
 
+FS_CHANGES = {
+    "UNLOADED_RADIUS": 0.2032,
+    "RIM_WIDTH": 0.1778,
+    "FNOMIN": 1100.0,
+    "VERTICAL_STIFFNESS": 150e3,
+    "PKX2": -10.0,
+    "PKY1": -60.0,
+    "QSX3": 0.02,
+    "DREFF": -0.15,
+    "BREFF": 100.0,
+    "FREFF": 1.0,
+}
+"""What :func:`fs_tyre` changes in MFeval's FSAE default set."""
+
+
+def fs_tyre() -> Tyre:
+    """The Formula Student tyre of the rig-like data: MFeval's FSAE defaults resized to a 16x7.5-10 on a 7 in rim,
+    with a slip stiffness that stays positive up to 3 kN, a stiffer cornering, some M_x, and radii with
+    R_e - R_L about 1 % of R_L.
+
+    Returns
+    -------
+    Tyre
+        A new tyre each call.
+    """
+    from tyrekit.examples import FSAE_TIR, bundled_tyre
+
+    tyre = bundled_tyre(FSAE_TIR)
+    tyre.params.update(FS_CHANGES)
+    return tyre
+
+
 def rig_cornering(
     tyre: Tyre,
     *,
