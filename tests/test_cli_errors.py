@@ -115,6 +115,7 @@ def cases(f: Dict[str, Path], out: Path) -> List[Tuple[str, List[str], str]]:
         rows.append(("studio", ["--no-browser", str(f[bad])], f[bad].name))
     for value in NUMBER_OPTIONS:
         rows += [
+            ("example-data", [str(out / "ttc"), "--scale", value], "--scale"),
             ("studio", ["--no-browser", "--port", value], "--port"),
             ("eval", [tir, "-i", points, "-o", str(out / "o.csv"), "--threads", value], "--threads"),
             ("plot", [tir, "-o", str(out / "p.png"), "--fz", value], "--fz"),
@@ -129,6 +130,8 @@ def cases(f: Dict[str, Path], out: Path) -> List[Tuple[str, List[str], str]]:
         ("datasheet", [tir, "-o", str(out / "d.txt")], "d.txt"),
         ("datasheet", [tir], "--output"),
         ("demo", ["-o", tir], f["tir"].name),
+        ("example-data", [tir], f["tir"].name),
+        ("example-data", [], "DIR"),
         ("curve", [], "coefficients"),
         ("curve", ["--b", "10", "--peak", "4000"], ""),
         ("curve", ["--peak", "1", "--asymptote", "2", "--peak-position", "0.1", "--slope", "10"], ""),

@@ -209,3 +209,18 @@ def test_a_fit_keeps_the_conditions_across_the_range_it_declares(tmp_path: Path)
     session.start_fit(["fy0", "mz0"])
     assert wait(session) == "done", session.job
     assert check(session.tyre) == ()
+
+
+def test_any_output_against_any_input() -> None:
+    session = Session()
+    fnomin = session.tyre.params["FNOMIN"]
+    x, fz = session.view("fz", "fz")
+    assert x[0] == pytest.approx(0.1) and x[-1] == pytest.approx(2.0)
+    np.testing.assert_allclose(fz, x * fnomin, rtol=1e-12)  # the load given is the load the model returns
+    alpha, fy = session.view("alpha", "fy")
+    zero = np.argmin(np.abs(alpha))
+    assert fy[zero + 5] < fy[zero - 5]  # K_yalpha < 0 in ISO-W: F_y falls through alpha = 0
+    with pytest.raises(ValueError, match="no input 'speed'"):
+        session.view("speed", "fy")
+    with pytest.raises(ValueError, match="unknown output"):
+        session.view("alpha", "force")

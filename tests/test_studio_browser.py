@@ -200,3 +200,17 @@ def test_9_the_report_and_the_datasheet_download_as_pdf(page: Any, tmp_path: Pat
         path = tmp_path / "file.pdf"
         download.value.save_as(path)
         assert path.read_bytes().startswith(b"%PDF"), label
+
+
+def test_10_a_click_in_the_time_view_leaves_a_block_out_and_another_takes_it_back(page: Any) -> None:
+    tab_of(page, "Data")
+    page.get_by_text(re.compile("^Conditions against time")).wait_for()
+    chosen = page.locator(".choices__list--multiple .choices__item:visible")
+    playwright.expect(chosen).to_have_count(2)  # the blocks test 5 left out
+    before = chosen.count()
+    canvas = page.locator(".bk-Figure:visible").first
+    canvas.scroll_into_view_if_needed()
+    canvas.click(position={"x": 400, "y": 60})
+    playwright.expect(chosen).to_have_count(before + 1)
+    canvas.click(position={"x": 400, "y": 60})
+    playwright.expect(chosen).to_have_count(before)

@@ -13,14 +13,16 @@ from typing import Any, Callable, Dict, List, Sequence, Tuple
 
 import numpy as np
 import panel as pn
+from bokeh.events import Tap
 from bokeh.models import ColumnDataSource, LinearColorMapper
 from bokeh.palettes import Category10_10
 from bokeh.plotting import figure
 
+from tyrekit import OUTPUT_NAMES, OUTPUT_UNITS
 from tyrekit.checks import check
 from tyrekit.fit.condition import levels_text
 from tyrekit.fit.stages import STAGE_NAMES
-from tyrekit.studio.session import BLOCK_CHANNELS, DATA_SUFFIXES, TYRE_SUFFIXES, Message, Session
+from tyrekit.studio.session import BLOCK_CHANNELS, DATA_SUFFIXES, INPUTS, TYRE_SUFFIXES, Message, Session
 
 TIME_CHANNELS: Tuple[Tuple[str, str, float], ...] = (
     ("fz", "F_z [N]", 1.0),
@@ -31,6 +33,8 @@ TIME_CHANNELS: Tuple[Tuple[str, str, float], ...] = (
     ("vx", "speed [km/h]", 3.6),
 )
 """The channels of the time view: (Dataset channel, axis label, factor from SI)."""
+LEFT_OUT_COLOUR = "#cccccc"
+"""The colour of the samples of a block left out, in the time view."""
 TIME_POINTS = 8_000
 """The most samples the time view and the measured points of each view draw (an even subset of more): the page
 opens in about the time of an empty Panel page plus a second (docs/studio.md#speed)."""
@@ -70,7 +74,9 @@ class Studio:
         self.levels = pn.widgets.Tabulator(_frame([]), disabled=True, show_index=False, sizing_mode="stretch_width")
         self.leave_out = pn.widgets.MultiChoice(label="blocks left out of the fit and the views", options=[])
         self.leave_out.param.watch(self._left_out, "value")
-        self.time_sources = {c: ColumnDataSource({"x": [], "y": [], "block": []}) for c, _, _ in TIME_CHANNELS}
+        self.time_sources = {
+            c: ColumnDataSource({"x": [], "y": [], "colour": [], "block": []}) for c, _, _ in TIME_CHANNELS
+        }
         self.stages = pn.widgets.CheckButtonGroup(label="stages", options=list(STAGE_NAMES), value=list(STAGE_NAMES))
         self.from_edited = pn.widgets.Checkbox(label="start from the tyre in Explore", value=False)
         self.compare_with = pn.widgets.MultiChoice(label="measure beside the fit (property files opened)", options=[])
@@ -120,6 +126,14 @@ class Studio:
         self.overlay_sources = {
             (o, s): [ColumnDataSource({"x": [], "y": []}) for _ in range(OVERLAYS)] for o, s, _, _ in CURVES
         }
+        self.any_input = pn.widgets.Select(label="input", options=list(INPUTS), value="alpha", width=110)
+        self.any_output = pn.widgets.Select(label="output", options=list(OUTPUT_NAMES), value="fy", width=110)
+        for widget in (self.any_input, self.any_output):
+            widget.param.watch(lambda _: self._draw_any(), "value")
+        self.any_sources = [ColumnDataSource({"x": [], "y": []}) for _ in range(1 + OVERLAYS)]
+        self.any_figure = figure(title="any output against any input", height=300, width=380)
+        for source, colour, dash in zip(self.any_sources, Category10_10, ["solid"] + ["dashed"] * OVERLAYS):
+            self.any_figure.line("x", "y", source=source, color=colour, line_width=2, line_dash=dash)
         self.filters = {
             column: pn.widgets.Select(label=label, options=[ANY], value=ANY, width=140) for column, label in FILTERS
         }
@@ -167,6 +181,15 @@ class Studio:
                         self.slider,
                         pn.Row(self.overlay, download, sheet),
                         pn.Row(*self._curve_figures()),
+                        pn.Row(
+                            pn.Column(self.any_input, self.any_output),
+                            pn.pane.Bokeh(self.any_figure),
+                            pn.pane.Markdown(
+                                "The edited tyre (solid) and the other tyres chosen (dashed) at FNOMIN, zero slip and "
+                                "camber, NOMPRES and LONGVL, the input swept over its range.",
+                                width=260,
+                            ),
+                        ),
                         self.parameters,
                     ),
                 ),
@@ -200,12 +223,13 @@ class Studio:
 
     def _data_panel(self) -> pn.Column:
         plots: List[Any] = []
+        colours = LinearColorMapper(palette=list(Category10_10) + [LEFT_OUT_COLOUR], low=-0.5, high=10.5)
         for channel, label, _ in TIME_CHANNELS:
             fig = figure(height=120, sizing_mode="stretch_width", toolbar_location=None, y_axis_label=label)
-            colours = LinearColorMapper(palette=Category10_10, low=-0.5, high=9.5)
             fig.scatter(
-                "x", "y", source=self.time_sources[channel], color={"field": "block", "transform": colours}, size=2
+                "x", "y", source=self.time_sources[channel], color={"field": "colour", "transform": colours}, size=2
             )
+            fig.on_event(Tap, self._tapped)
             if plots:
                 fig.x_range = plots[0].x_range
             plots.append(fig)
@@ -220,7 +244,10 @@ class Studio:
             pn.pane.Markdown("### Levels found"),
             self.levels,
             self.leave_out,
-            pn.pane.Markdown("### Conditions against time, coloured by block"),
+            pn.pane.Markdown(
+                "### Conditions against time, coloured by block (click a block to leave it out, again to take it "
+                "back; grey: left out)"
+            ),
             pn.Column(*[pn.pane.Bokeh(p, sizing_mode="stretch_width") for p in plots], sizing_mode="stretch_width"),
         )
 
@@ -281,12 +308,12 @@ class Studio:
         if data is not None:
             step = max(1, len(data) // TIME_POINTS)
             part = data.select(np.arange(0, len(data), step))
-            kept = ~np.isin(part["block"], sorted(s.excluded))
             t = part["t"] if "t" in part else np.arange(len(part), dtype=float)
-            colour = np.mod(part["block"], 10.0)
+            left_out = np.isin(part["block"], sorted(s.excluded))
+            colour = np.where(left_out, 10.0, np.mod(part["block"], 10.0))
             for channel, _, factor in TIME_CHANNELS:
                 values = part.get(channel, np.nan) * factor
-                _replace(self.time_sources[channel], {"x": t[kept], "y": values[kept], "block": colour[kept]})
+                _replace(self.time_sources[channel], {"x": t, "y": values, "colour": colour, "block": part["block"]})
         self._measured()
         self.show_messages()
 
@@ -316,7 +343,10 @@ class Studio:
                     _replace(source, {"x": np.degrees(slip) if sweep == "alpha" else slip, "y": values})
                 else:
                     _replace(source, {"x": [], "y": []})
-        self.check_table.value = _frame(s.checks())
+        self._draw_any()
+        checks = _frame(s.checks())
+        if not checks.equals(self.check_table.value):
+            self.check_table.value = checks
         self._draw_block()
         kappa = np.linspace(-0.3, 0.3, 200)
         for source, alpha in zip(self.ellipse_sources, ELLIPSE_ALPHAS_DEG):
@@ -356,6 +386,21 @@ class Studio:
             part = data.select(np.arange(0, len(data), max(1, len(data) // TIME_POINTS)))
             x = np.degrees(part[sweep]) if sweep == "alpha" else part[sweep]
             _replace(source, {"x": x, "y": part[output]})
+
+    def _draw_any(self) -> None:
+        """The chosen output against the chosen input, for the edited tyre and the tyres drawn beside it."""
+        s = self.session
+        tyres = [s.tyre] + [s.tyres[name] for name in self.overlay.value if name in s.tyres]
+        for i, source in enumerate(self.any_sources):
+            if i < len(tyres):
+                x, y = s.view(self.any_input.value, self.any_output.value, tyres[i])
+                _replace(source, {"x": x, "y": y})
+            else:
+                _replace(source, {"x": [], "y": []})
+        label = INPUTS[self.any_input.value][0]
+        self.any_figure.xaxis.axis_label = label
+        unit = OUTPUT_UNITS[OUTPUT_NAMES.index(self.any_output.value)]
+        self.any_figure.yaxis.axis_label = f"{self.any_output.value} [{unit}]"
 
     def _list_blocks(self) -> None:
         """List the blocks whose nominal conditions pass the filters (kept ones only)."""
@@ -415,6 +460,16 @@ class Studio:
                 self.session.open(str(name), bytes(content))
         self.refresh_data()
         self.refresh_tyre()
+
+    def _tapped(self, event: Any) -> None:
+        """A click in the time view: the block drawn nearest in time is left out, or taken back if it was."""
+        source = self.time_sources[TIME_CHANNELS[0][0]]
+        times = np.asarray(source.data["x"], dtype=float)
+        if times.size == 0 or event.x is None:
+            return
+        block = str(int(np.asarray(source.data["block"])[int(np.argmin(np.abs(times - float(event.x))))]))
+        chosen = list(self.leave_out.value)
+        self.leave_out.value = [b for b in chosen if b != block] if block in chosen else chosen + [block]
 
     def _left_out(self, event: Any) -> None:
         self.session.exclude([int(b) for b in event.new])
@@ -507,7 +562,10 @@ class Studio:
 
 def _replace(source: ColumnDataSource, data: Dict[str, Any]) -> None:
     """Replace a data source's columns from a callback of the page, as Panel changes its own Bokeh models: with the
-    document's events sent by Panel (a Bokeh model changed outside the document's lock is refused)."""
+    document's events sent by Panel (a Bokeh model changed outside the document's lock is refused). An empty source
+    left empty sends nothing."""
+    if all(len(v) == 0 for v in data.values()) and all(len(v) == 0 for v in source.data.values()):
+        return
     with pn.io.unlocked():
         source.data = data
 

@@ -41,6 +41,14 @@ CURVE_POINTS = 200
 """Points of each model curve."""
 SWEPT_KAPPA = 0.02
 """A block whose |kappa| reaches beyond this is a slip-ratio sweep (else a side-slip sweep), for its view."""
+INPUTS: Dict[str, Tuple[str, float, float]] = {
+    "alpha": ("slip angle [deg]", -15.0, 15.0),
+    "kappa": ("slip ratio [-]", -0.3, 0.3),
+    "gamma": ("camber [deg]", -6.0, 6.0),
+    "fz": ("F_z [FNOMIN]", 0.1, 2.0),
+    "p": ("pressure [NOMPRES]", 0.7, 1.3),
+}
+"""The inputs :meth:`Session.view` sweeps: (axis label, low, high) in the label's unit."""
 BLOCK_CHANNELS = ("fx", "fy", "mz")
 """The channels of a block's view, measured and modelled."""
 
@@ -348,6 +356,43 @@ class Session:
         result = chosen.steady_state(fz, kappa=kappa, alpha=alpha, outputs=(output,), limits=False)
         values = np.asarray(getattr(result, output)).reshape(len(loads), CURVE_POINTS)
         return slip, list(values)
+
+    def view(self, swept: str, output: str, tyre: Optional[Tyre] = None) -> Tuple[Array, Array]:
+        """Any output against any input of :data:`INPUTS`, the others at FNOMIN, zero slip and camber, NOMPRES
+        and LONGVL; limits off.
+
+        Parameters
+        ----------
+        swept : str
+            The input swept (a key of :data:`INPUTS`).
+        output : str
+            An output name (:data:`tyrekit.OUTPUT_NAMES`).
+        tyre : Tyre, optional
+            Default the edited tyre.
+
+        Returns
+        -------
+        x : numpy.ndarray
+            The input in the unit of its label in :data:`INPUTS`.
+        y : numpy.ndarray
+            The output [SI].
+
+        Raises
+        ------
+        ValueError
+            For an unknown input or output.
+        """
+        if swept not in INPUTS:
+            raise ValueError(f"no input {swept!r}: one of {', '.join(INPUTS)}")
+        chosen = self.tyre if tyre is None else tyre
+        p = chosen.params
+        _, low, high = INPUTS[swept]
+        x = np.linspace(low, high, CURVE_POINTS)
+        scale = {"alpha": math.pi / 180.0, "gamma": math.pi / 180.0, "fz": p["FNOMIN"], "p": p["NOMPRES"]}
+        inputs: Dict[str, Union[float, Array]] = {"fz": p["FNOMIN"], "p": p["NOMPRES"], "vx": p["LONGVL"]}
+        inputs[swept] = x * scale.get(swept, 1.0)
+        result = chosen.steady_state(outputs=(output,), limits=False, **inputs)  # type: ignore[arg-type]
+        return x, np.broadcast_to(np.asarray(getattr(result, output), dtype=np.float64), x.shape)
 
     def block(self, number: int) -> Tuple[str, Array, Dict[str, Tuple[Array, Array]]]:
         """One condition block, measured and modelled by the edited tyre at the block's own samples (load, slips,
