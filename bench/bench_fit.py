@@ -33,12 +33,7 @@ from tyrekit import fit
 from tyrekit.fit.fitter import MAX_SAMPLES
 from tyrekit.fit.fitter import fit as run_fit
 from tyrekit.fit.quality import summarise
-from tyrekit.synthetic import (  # noqa: E402
-    fs_tyre,  # noqa: E402
-    rig_cornering,
-    rig_drive_brake,
-    synthetic_run,
-)
+from tyrekit.synthetic import fs_tyre, rig_cornering, rig_drive_brake, synthetic_run
 
 DEFAULT_TIR = Path(__file__).resolve().parent.parent / "examples" / "MagicFormula61_Parameters.tir"
 

@@ -20,26 +20,36 @@ import statistics
 import tempfile
 import time
 from pathlib import Path
-from typing import Any, List
+from typing import Any, List, Tuple
 
-from tyrekit.io import write_ttc_mat  # noqa: E402
-from tyrekit.studio.app import Studio  # noqa: E402
-from tyrekit.studio.server import read_files, start  # noqa: E402
-from tyrekit.studio.session import Session  # noqa: E402
-from tyrekit.synthetic import (  # noqa: E402
-    fs_tyre,  # noqa: E402
-    rig_cornering,
-    rig_drive_brake,
-)
+from tyrekit.io import write_ttc_mat
+from tyrekit.studio.app import Studio
+from tyrekit.studio.server import read_files, start
+from tyrekit.studio.session import Session
+from tyrekit.synthetic import fs_tyre, rig_cornering, rig_drive_brake
+
+LISTEN = """() => {
+    window.tyrekitChanges = [];
+    document.addEventListener("click", () => { window.tyrekitClick = performance.now(); window.tyrekitChanges = []; },
+                              true);
+    Bokeh.documents[0].on_change(() => window.tyrekitChanges.push(performance.now() - window.tyrekitClick), true);
+}"""
+"""Records, in the page, the time of every change of the Bokeh document after the last click [ms]."""
+FROM_SERVER_MS = 5.0
+"""A document change later than this after the click came from the server (the click's own change is at once)."""
 
 
-def edit(page: Any, count: int, value: float) -> float:
-    """Seconds from clicking Set to the page showing the edit."""
+def edit(page: Any, count: int, value: float) -> Tuple[float, float, float]:
+    """Seconds from clicking Set to the server's first change reaching the page (the curves, in one message), to
+    its last change, and to the page showing the edit."""
     page.get_by_label("value", exact=True).fill(f"{value}")
     clock = time.perf_counter()
     page.get_by_role("button", name="Set", exact=True).click()
     page.get_by_text(re.compile(rf" {count} edit\(s\)$")).wait_for(timeout=120_000)
-    return time.perf_counter() - clock
+    shown = time.perf_counter() - clock
+    time.sleep(0.3)
+    changes = [t for t in page.evaluate("window.tyrekitChanges") if t > FROM_SERVER_MS]
+    return 1e-3 * min(changes), 1e-3 * max(changes), shown
 
 
 def main() -> None:
@@ -80,17 +90,25 @@ def main() -> None:
                     f"page open with {label}: {opened_in:.2f} s (target 2 s); the Explore panel drawn "
                     f"{time.perf_counter() - clock - opened_in:.2f} s after"
                 )
+                page.evaluate(LISTEN)
                 page.get_by_label("parameter").fill("PDY1")
                 page.get_by_label("parameter").press("Enter")
                 times = [edit(page, i + 1, 1.0 + 0.01 * i) for i in range(10)]
-                print(f"  an edit shown in {1e3 * statistics.median(times):.0f} ms (median of 10; target 100 ms)")
+                first, last, shown = (1e3 * statistics.median(t[k] for t in times) for k in range(3))
+                print(
+                    f"  an edit: the new curves in the page {first:.0f} ms after the click (target 100 ms), the "
+                    f"last change {last:.0f} ms, shown {shown:.0f} ms (medians of 10)"
+                )
                 if opened:
                     page.locator(".bk-tab", has_text=re.compile("^Fit$")).click()
                     page.get_by_role("button", name="Run fit").click()
                     page.locator(".bk-tab", has_text=re.compile("^Explore$")).click()
                     time.sleep(2.0)
                     times = [edit(page, i + 11, 1.2 + 0.01 * i) for i in range(3)]
-                    print(f"  during the fit: edits shown in {[round(1e3 * t) for t in times]} ms")
+                    print(
+                        "  during the fit: the new curves in the page after "
+                        f"{[round(1e3 * t[0]) for t in times]} ms, shown after {[round(1e3 * t[2]) for t in times]} ms"
+                    )
                     page.locator(".bk-tab", has_text=re.compile("^Fit$")).click()
                     page.get_by_role("button", name="Cancel").click()
                 browser.close()

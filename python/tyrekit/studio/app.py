@@ -326,6 +326,10 @@ class Studio:
         edited : str
             The parameter just edited; "" after anything else (a tyre opened or fitted, undo, reset).
         """
+        with pn.io.hold():
+            self._redraw_tyre(edited)
+
+    def _redraw_tyre(self, edited: str) -> None:
         s = self.session
         tyre = s.tyre
         fnomin = tyre.params["FNOMIN"]
