@@ -30,9 +30,9 @@ import numpy as np
 
 import tyrekit
 from tyrekit import fit
-from tyrekit.fit.fitter import MAX_SAMPLES
 from tyrekit.fit.fitter import fit as run_fit
 from tyrekit.fit.quality import summarise
+from tyrekit.fit.settings import MAX_SAMPLES
 from tyrekit.synthetic import fs_tyre, rig_cornering, rig_drive_brake, synthetic_run
 
 DEFAULT_TIR = Path(__file__).resolve().parent.parent / "examples" / "MagicFormula61_Parameters.tir"

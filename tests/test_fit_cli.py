@@ -15,8 +15,9 @@ pytest.importorskip("matplotlib")
 from test_cli import assert_one_line_error, run  # noqa: E402
 from ttc_files import write_ttc_dat  # noqa: E402
 from tyrekit import fit  # noqa: E402
-from tyrekit.fit.fitter import FitError, Progress  # noqa: E402
-from tyrekit.fit.fitter import fit as run_fit
+from tyrekit.fit.fitter import Progress  # noqa: E402
+from tyrekit.fit.fitter import fit as run_fit  # noqa: E402
+from tyrekit.fit.settings import FitError  # noqa: E402
 from tyrekit.synthetic import synthetic_run  # noqa: E402
 
 
@@ -105,6 +106,21 @@ def test_api_errors() -> None:
 def test_fit_files_reads_conditions_and_fits(tmp_path: Path) -> None:
     data_file = tmp_path / "B0000run2.dat"
     write_ttc_dat(small_run(), data_file)
-    result = fit.fit_files([data_file], conditioning={"settle_time": 1.0}, stages=["fy0"])
+    result = fit.fit_files([data_file], conditioning=fit.Conditioning(settle_time=1.0), stages=["fy0"])
     assert any("within 1 s of a change of condition" in n for n in result.report.notes)
     assert result.report.metric("fy0").r2 > 0.99
+
+
+def test_the_command_line_defaults_are_the_settings_defaults() -> None:
+    from tyrekit.cli.fit import fit_settings
+    from tyrekit.cli.main import build_parser
+
+    args = build_parser().parse_args(["fit", "run.dat", "-o", "out.tir"])
+    reading, fitting = fit_settings(args)
+    assert fitting == fit.FitSettings() and reading == {"conditioning": fit.Conditioning(), "slip": "SL"}
+    args = build_parser().parse_args(
+        ["fit", "run.dat", "-o", "out.tir", "--stages", "fy0,mz0", "--fix", "pky3", "--no-refine", "--settle", "1"]
+    )
+    reading, fitting = fit_settings(args)
+    assert fitting == fit.FitSettings(stages=("fy0", "mz0"), fixed=("PKY3",), refine=False)
+    assert reading["conditioning"] == fit.Conditioning(settle_time=1.0)

@@ -78,6 +78,10 @@ def test_bin_average_halves_noise() -> None:
     assert np.std(binned["fz"] - binned["fz_nom"]) < 0.5 * np.std(out["fz"] - out["fz_nom"])
 
 
-def test_condition_refuses_bad_downsample() -> None:
-    with pytest.raises(fit.DataError, match="downsample"):
+def test_condition_refuses_bad_settings() -> None:
+    with pytest.raises(fit.FitError, match="downsample must be at least 1, got 0"):
         fit.condition(stepped_run(), downsample=0)
+    with pytest.raises(fit.FitError, match="drift must be one of none, reference"):
+        fit.condition(stepped_run(), drift="sideways")
+    with pytest.raises(TypeError, match="settle"):
+        fit.condition(stepped_run(), settle=1.0)  # the field is settle_time: a misspelt option is not ignored

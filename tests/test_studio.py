@@ -224,3 +224,24 @@ def test_any_output_against_any_input() -> None:
         session.view("speed", "fy")
     with pytest.raises(ValueError, match="unknown output"):
         session.view("alpha", "force")
+
+
+def test_fixed_parameters_keep_the_start_value(files: Dict[str, bytes]) -> None:
+    session = Session()
+    session.open("corner.mat", files["corner.mat"])
+    session.open("truth.tir", files["truth.tir"])
+    session.set_parameter("PDY1", 1.7)
+    with pytest.raises(ValueError, match="PXY9"):
+        session.start_fit(["fy0"], fixed=["PXY9"])
+    session.start_fit(["fy0"], start_from_edited=True, fixed=["PDY1"])
+    assert wait(session) == "done", session.job
+    assert session.tyre.params["PDY1"] == 1.7 and session.tyre.params["PKY1"] != -60.0
+
+
+def test_the_slider_spans_the_fitters_bounds_and_holds_the_value() -> None:
+    pytest.importorskip("panel")
+    from tyrekit.studio.app import slider_range
+
+    assert slider_range("PKY1", -60.0) == (-300.0, 0.0)  # K_yalpha < 0 in ISO-W: the fitter's bound
+    assert slider_range("PEY1", 1.4) == (-20.0, 1.4)  # a value outside the bound stays reachable
+    assert slider_range("PDY2", -0.1) == (-1.1, 0.9)  # unbounded: +- max(|value|, 1)

@@ -155,7 +155,7 @@ def test_4_the_downloaded_tir_reads_back(page: Any, tmp_path: Path) -> None:
 def test_5_leaving_blocks_out_and_refitting_uses_fewer_samples(page: Any) -> None:
     before = run_fit(page)
     tab_of(page, "Data")
-    choice = page.locator("input.choices__input--cloned")  # the text field of the blocks' MultiChoice
+    choice = page.locator("input.choices__input--cloned:visible")  # the text field of the blocks' MultiChoice
     for block in ("1", "2"):
         choice.click()
         choice.fill(block)

@@ -30,6 +30,7 @@ from pathlib import Path
 from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 from tyrekit.fit.quality import StageMetrics
+from tyrekit.fit.settings import Conditioning, FitSettings
 from tyrekit.io.dataset import PathLike
 from tyrekit.io.text import read_text
 from tyrekit.io.tir import read_tir
@@ -85,8 +86,8 @@ class FitJob:
     """Folder of the fitted files and reports."""
     reading: Mapping[str, Any] = field(default_factory=dict)
     """Keyword arguments of :func:`tyrekit.fit.fitter.load_files` (conditioning, slip)."""
-    fitting: Mapping[str, Any] = field(default_factory=dict)
-    """Keyword arguments of :func:`tyrekit.fit.fit` (stages, fixed, refine, ...)."""
+    fitting: FitSettings = field(default_factory=FitSettings)
+    """How every tyre is fitted (:func:`tyrekit.fit.fit`)."""
     force: bool = False
     """Fit every tyre, even one whose ``.tir`` is newer than its data and start."""
     pdf: bool = True
@@ -304,10 +305,10 @@ def fit_tyre(entry: TyreEntry, job: FitJob) -> TyreOutcome:
         data = load_files(entry.paths, **job.reading)
         if not job.force and up_to_date(entry, job.out_dir):
             tyre = read_tir(paths["tir"])
-            summary = assess(tyre, data, job.fitting.get("kappa_pure", 0.02))[0]
+            summary = assess(tyre, data, job.fitting.kappa_pure)[0]
             status = "up to date"
         else:
-            result = fit(data, start=read_tir(entry.start) if entry.start else None, **job.fitting)
+            result = fit(data, job.fitting, start=read_tir(entry.start) if entry.start else None)
             result.write_tir(paths["tir"])
             with open(paths["text"], "w", encoding="utf-8") as f:
                 f.write(result.report.to_text() + "\n")
@@ -344,9 +345,10 @@ def fit_many(
     force: bool = False,
     pdf: bool = True,
     progress: Optional[Callable[[TyreOutcome, int, int], None]] = None,
-    conditioning: Union[Mapping[str, object], bool, None] = None,
+    conditioning: Union[Conditioning, bool, None] = None,
     slip: str = "SL",
-    **options: Any,
+    settings: Optional[FitSettings] = None,
+    **changes: Any,
 ) -> Programme:
     """Fit every tyre of a programme, one Dask task per tyre, and write the summary and the comparison page.
 
@@ -368,12 +370,14 @@ def fit_many(
         Write each tyre's report as a PDF too (needs matplotlib).
     progress : callable, optional
         Called with (outcome, tyres done, tyres) as each tyre finishes.
-    conditioning : Mapping[str, object] or bool, optional
+    conditioning : Conditioning or bool, optional
         How every tyre's files are conditioned (:func:`tyrekit.fit.fitter.load_files`).
     slip : str
         The TTC slip ratio read as kappa, "SL" or "SR".
-    **options : Any
-        Keyword arguments of :func:`tyrekit.fit.fit` for every tyre (stages, fixed, refine, ...).
+    settings : FitSettings, optional
+        How every tyre is fitted (:func:`tyrekit.fit.fit`); default its defaults.
+    **changes : Any
+        Fields of ``settings`` changed for this programme (stages, fixed, refine, ...).
 
     Returns
     -------
@@ -395,7 +399,8 @@ def fit_many(
         ) from None
     entries = entries_of(programme)
     os.makedirs(out_dir, exist_ok=True)
-    job = FitJob(os.fspath(out_dir), {"conditioning": conditioning, "slip": slip}, dict(options), force, pdf)
+    fitting = (settings or FitSettings()).but(**changes)
+    job = FitJob(os.fspath(out_dir), {"conditioning": conditioning, "slip": slip}, fitting, force, pdf)
     if client is not None:
         return _run(entries, job, client, progress)
     with (

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import dataclasses
 import os
 import sys
 import time
@@ -16,8 +17,8 @@ import warnings
 from typing import Any, Callable, Dict, Iterator, List, Tuple, Union
 
 from tyrekit.cli.common import PROG, Commands, UserError, at_least
-from tyrekit.fit.fitter import LOSSES, MAX_SAMPLES, Progress, check_options, compare, fit, load_files
-from tyrekit.fit.stages import STAGE_NAMES
+from tyrekit.fit.fitter import Progress, compare, fit, load_files
+from tyrekit.fit.settings import Conditioning, FitSettings
 from tyrekit.io.tir import read_tir
 from tyrekit.views.fit_report import write_pdf
 
@@ -71,60 +72,43 @@ def add_parser(commands: Commands) -> None:
 def add_fit_options(parser: argparse.ArgumentParser) -> None:
     """Add the options that say how data are read, conditioned and fitted (:func:`fit_settings` reads them).
 
-    ``tyrekit fit`` and ``tyrekit fit-many`` take them.
+    A flag for every field of :class:`tyrekit.fit.FitSettings` and :class:`tyrekit.fit.Conditioning` that has one
+    in its metadata, with the field's default (docs/fitting.md); then ``--no-condition`` and ``--slip``, which say
+    how files are read. ``tyrekit fit`` and ``tyrekit fit-many`` take them.
 
     Parameters
     ----------
     parser : argparse.ArgumentParser
         The parser of the command.
     """
-    parser.add_argument(
-        "--stages",
-        default=",".join(STAGE_NAMES),
-        metavar="LIST",
-        help=f"comma-separated stages to fit (default all: {','.join(STAGE_NAMES)})",
-    )
-    parser.add_argument("--fix", default="", metavar="KEYS", help="comma-separated .tir keys never fitted")
-    parser.add_argument("--loss", choices=LOSSES, default="linear", help="least-squares loss (default linear)")
-    parser.add_argument(
-        "--max-samples",
-        type=at_least(int, 100),
-        default=MAX_SAMPLES,
-        metavar="N",
-        help=f"largest number of samples per stage fit (default {MAX_SAMPLES})",
-    )
-    parser.add_argument(
-        "--settle",
-        type=at_least(float, 0.0),
-        default=0.5,
-        metavar="S",
-        help="drop samples within S seconds of a change of condition (default 0.5)",
-    )
-    parser.add_argument(
-        "--warmup", type=at_least(float, 0.0), default=0.0, metavar="S", help="drop the first S seconds"
-    )
-    parser.add_argument(
-        "--warmup-blocks",
-        type=at_least(int, 0),
-        default=0,
-        metavar="N",
-        help="drop the first N condition blocks",
-    )
-    parser.add_argument("--downsample", type=at_least(int, 1), default=1, metavar="N", help="keep every N-th sample")
-    parser.add_argument(
-        "--drift",
-        choices=("none", "reference"),
-        default="none",
-        help="'reference': remove the force and moment drift measured by repeated sweeps of one "
-        "condition (default none)",
-    )
+    for settings in (FitSettings(), Conditioning()):
+        for f in dataclasses.fields(settings):
+            if "flag" not in f.metadata:
+                continue
+            flag, text, metavar, least = (f.metadata[k] for k in ("flag", "help", "metavar", "least"))
+            default = getattr(settings, f.name)
+            if isinstance(default, bool):
+                action = "store_false" if default else "store_true"
+                parser.add_argument(flag, dest=f.name, action=action, default=default, help=text)
+            elif isinstance(default, tuple):
+                parser.add_argument(flag, dest=f.name, default=",".join(default), metavar=metavar, help=text)
+            elif "choices" in f.metadata:
+                choices = f.metadata["choices"]
+                parser.add_argument(
+                    flag, dest=f.name, choices=choices, default=default, help=f"{text} (default {default})"
+                )
+            elif default is None:
+                parser.add_argument(flag, dest=f.name, metavar=metavar, help=text)
+            else:
+                parser.add_argument(
+                    flag,
+                    dest=f.name,
+                    type=at_least(type(default), least),
+                    default=default,
+                    metavar=metavar,
+                    help=f"{text} (default {default:g})",
+                )
     parser.add_argument("--no-condition", action="store_true", help="fit the samples as read, without conditioning")
-    parser.add_argument(
-        "--size",
-        metavar="SIZE",
-        help="tyre size (16x7.5-10, 205/60R15) or unloaded radius in m for UNLOADED_RADIUS "
-        "(default: the loaded radius at zero load, else the size in the file's tyre id)",
-    )
     parser.add_argument(
         "--slip",
         choices=("SL", "SR"),
@@ -132,53 +116,39 @@ def add_fit_options(parser: argparse.ArgumentParser) -> None:
         help="TTC slip ratio read as kappa: SL (default; from the effective rolling radius, the Magic "
         "Formula's kappa) or SR (from the loaded radius)",
     )
-    parser.add_argument(
-        "--no-refine",
-        action="store_true",
-        help="skip the joint refinement of all force and moment parameters after the stages",
-    )
 
 
-def fit_settings(args: argparse.Namespace) -> Tuple[Dict[str, Any], Dict[str, Any]]:
-    """The keyword arguments of :func:`tyrekit.fit.load_files` and :func:`tyrekit.fit.fit` the options ask for.
+def fit_settings(args: argparse.Namespace) -> Tuple[Dict[str, Any], FitSettings]:
+    """How to read and fit, from the options of :func:`add_fit_options`.
 
     Parameters
     ----------
     args : argparse.Namespace
-        The parsed arguments of a command with the options of :func:`add_fit_options`.
+        The parsed arguments of a command with those options.
 
     Returns
     -------
     reading : dict
-        Keyword arguments of :func:`tyrekit.fit.load_files`.
-    fitting : dict
-        Keyword arguments of :func:`tyrekit.fit.fit`.
+        Keyword arguments of :func:`tyrekit.fit.load_files` (``conditioning``: a :class:`tyrekit.fit.Conditioning`
+        or False; ``slip``).
+    fitting : FitSettings
+        The settings of :func:`tyrekit.fit.fit`.
 
     Raises
     ------
     tyrekit.fit.FitError
         For an unknown stage, parameter or loss.
     """
-    check_options(_split(args.stages), _split(args.fix), None, args.loss)
-    conditioning: Union[Dict[str, Any], bool] = (
-        False
-        if args.no_condition
-        else dict(
-            settle_time=args.settle,
-            warmup_time=args.warmup,
-            warmup_blocks=args.warmup_blocks,
-            downsample=args.downsample,
-            drift=args.drift,
-        )
-    )
-    fitting = dict(
-        stages=_split(args.stages),
-        fixed=_split(args.fix),
-        loss=args.loss,
-        max_samples=args.max_samples,
-        refine=not args.no_refine,
-        size=args.size,
-    )
+
+    def values(settings: Any) -> Dict[str, Any]:
+        flagged = [f for f in dataclasses.fields(settings) if "flag" in f.metadata]
+        return {
+            f.name: tuple(_split(getattr(args, f.name))) if isinstance(f.default, tuple) else getattr(args, f.name)
+            for f in flagged
+        }
+
+    fitting = FitSettings(**values(FitSettings))
+    conditioning: Union[Conditioning, bool] = False if args.no_condition else Conditioning(**values(Conditioning))
     return {"conditioning": conditioning, "slip": args.slip}, fitting
 
 
@@ -236,7 +206,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"{PROG}: {refused}", file=sys.stderr)
     print(f"{PROG}: {len(data)} samples from {len(args.data)} file(s)", file=sys.stderr)
     with _warnings_printed():
-        result = fit(data, start=start, progress=_progress(sys.stderr.isatty()), **fitting)
+        result = fit(data, fitting, start=start, progress=_progress(sys.stderr.isatty()))
     if others:
         result = compare(result, others)
     deviation = result.write_tir(args.output)

@@ -109,8 +109,8 @@ def run(args: argparse.Namespace) -> int:
                 force=args.force,
                 pdf=not args.no_pdf,
                 progress=_progress,
+                settings=fitting,
                 **reading,
-                **fitting,
             )
     else:
         programme = fit_many(
@@ -120,8 +120,8 @@ def run(args: argparse.Namespace) -> int:
             force=args.force,
             pdf=not args.no_pdf,
             progress=_progress,
+            settings=fitting,
             **reading,
-            **fitting,
         )
     failed = [o for o in programme.outcomes if o.status == "failed"]
     for o in failed:

@@ -24,8 +24,9 @@ from tyrekit.fit.condition import (
     free_rolling,
     label,
 )
-from tyrekit.fit.fitter import FitError, FitResult, Progress, StageOutcome, compare, fit, fit_files, load_files
+from tyrekit.fit.fitter import FitResult, Progress, StageOutcome, compare, fit, fit_files, load_files
 from tyrekit.fit.quality import FitReport, StageMetrics
+from tyrekit.fit.settings import Conditioning, FitError, FitSettings
 from tyrekit.fit.stages import BOUNDS, CONSTRAINTS, STAGE_NAMES, STAGES, Stage
 from tyrekit.io import (
     CHANNELS,
@@ -47,12 +48,14 @@ __all__ = [
     "BOUNDS",
     "CHANNELS",
     "CONSTRAINTS",
+    "Conditioning",
     "Dataset",
     "DataError",
     "DataWarning",
     "FitError",
     "FitReport",
     "FitResult",
+    "FitSettings",
     "Progress",
     "STAGES",
     "STAGE_NAMES",

@@ -13,11 +13,12 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass, replace
-from typing import Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
 import numpy.typing as npt
 
+from tyrekit.fit.settings import Conditioning
 from tyrekit.io.dataset import Array, Dataset, Dropped, LevelSet, Mask
 from tyrekit.io.errors import DataError, DataWarning
 
@@ -284,13 +285,10 @@ def wander(level: Array, tolerance: float) -> Array:
 
 def condition(
     dataset: Dataset,
+    settings: Optional[Conditioning] = None,
     *,
     tolerances: Tolerances = Tolerances(),
-    settle_time: float = 0.5,
-    warmup_time: float = 0.0,
-    warmup_blocks: int = 0,
-    downsample: int = 1,
-    drift: str = "none",
+    **changes: Any,
 ) -> Dataset:
     """Label every sample with its nominal condition and drop warm-up, transients and unsettled samples.
 
@@ -303,21 +301,16 @@ def condition(
     ----------
     dataset : Dataset
         Measured data; ``fz`` is required, ``gamma``, ``p``, ``vx`` are labelled when present.
+    settings : Conditioning, optional
+        What to drop (:class:`tyrekit.fit.settings.Conditioning`: the settle time after a change of condition
+        (needs the ``t`` channel; without it the first 1 % of each block is dropped instead; a block that starts
+        after a gap in time starts settled: the rig cut the transition out), the warm-up time and blocks, the
+        decimation, the drift of the forces and moments measured by repeated sweeps of a reference condition,
+        :func:`compensate_drift`, before decimation); default its defaults.
     tolerances : Tolerances
         How far a sample may lie from its nominal level (and two levels from each other).
-    settle_time : float
-        Samples less than this time [s] after a change of nominal condition within a recording are dropped
-        (needs the ``t`` channel; without it the first 1 % of each block is dropped instead). A block that starts
-        after a gap in time starts settled: the rig cut the transition out.
-    warmup_time : float
-        Samples in the first ``warmup_time`` seconds of the data are dropped [s].
-    warmup_blocks : int
-        The first this many condition blocks (e.g. a warm-up sweep) are dropped.
-    downsample : int
-        Keep every ``downsample``-th of the remaining samples (decimation; 1 keeps all).
-    drift : str
-        "none", or "reference" to remove the drift of the force and moment channels measured by repeated sweeps
-        of a reference condition (:func:`compensate_drift`, before decimation).
+    **changes : Any
+        Fields of ``settings`` changed for this call (``drift="reference"``, ...).
 
     Returns
     -------
@@ -325,10 +318,9 @@ def condition(
         The kept samples with the channels ``<name>_nom`` for each condition channel present and ``block``, the
         levels found (:attr:`Dataset.levels`), what was dropped (:attr:`Dataset.dropped`) and one note per step.
     """
-    if downsample < 1:
-        raise DataError(f"downsample must be >= 1, got {downsample}")
-    if drift not in ("none", "reference"):
-        raise DataError(f"drift must be 'none' or 'reference', got {drift!r}")
+    chosen = (settings or Conditioning()).but(**changes)
+    settle_time, warmup_time, warmup_blocks = chosen.settle_time, chosen.warmup_time, chosen.warmup_blocks
+    downsample, drift = chosen.downsample, chosen.drift
     if "fz" not in dataset:
         raise DataError(f"{dataset.source}: no fz channel to condition")
     n0 = len(dataset)

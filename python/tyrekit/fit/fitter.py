@@ -18,6 +18,7 @@ import time
 import warnings
 from dataclasses import dataclass, field, replace
 from typing import (
+    Any,
     Callable,
     ContextManager,
     Dict,
@@ -37,6 +38,7 @@ import numpy.typing as npt
 from tyrekit.fit.condition import condition_groups, domain_mask, free_rolling, sweep_kinds
 from tyrekit.fit.offsets import overlap_offsets, remove, run_constants
 from tyrekit.fit.quality import FitReport, StageMetrics, WorstBlock, stage_metrics, summarise
+from tyrekit.fit.settings import Conditioning, FitError, FitSettings
 from tyrekit.fit.stages import (
     ALTERNATIVES,
     BOUNDS,
@@ -44,7 +46,6 @@ from tyrekit.fit.stages import (
     NEEDS,
     PASSES,
     REFITS,
-    STAGE_NAMES,
     STAGES,
     Alternative,
     Constraint,
@@ -58,15 +59,8 @@ from tyrekit.io.dataset import Array, Dataset, Mask, PathLike
 from tyrekit.io.errors import DataWarning
 from tyrekit.io.tir import parse_tir, read_tir
 from tyrekit.options import Options
-from tyrekit.tyre import PARAMETERS, Tyre
+from tyrekit.tyre import Tyre
 
-
-class FitError(ValueError):
-    """A fit that cannot be set up as asked (unknown stage or parameter, no usable data, bad bounds)."""
-
-
-LOSSES = ("linear", "soft_l1", "huber", "cauchy", "arctan")
-"""Loss functions of ``scipy.optimize.least_squares`` accepted by :func:`fit`."""
 MIN_SAMPLES = 50
 """A stage with fewer samples than this is skipped."""
 PENALTY_WEIGHT = 30.0
@@ -96,10 +90,6 @@ REFINE_TARGETS: Tuple[Tuple[str, Tuple[str, ...]], ...] = (
 )
 """Per kind of sweep, the channels the refinement compares. F_x of the side-slip sweeps of a free-rolling tyre is
 left out: it is the rolling resistance and the rig's offset more than the model's longitudinal force."""
-MAX_SAMPLES = 8000
-"""Default of the most samples a stage fits (an even subset of its domain when it has more). The stages are the
-refinement's start: on the full-size rig-like pair (135k samples) 8,000 gave the same RMS in every channel to
-three digits after the refinement as 15,000, and took 112 s instead of 169 s."""
 REFINE_ITERATIONS = 60
 """Most residual evaluations of the refinement's optimiser (each iteration also takes a Jacobian). It usually
 stops before, when the cost stalls (:data:`STALL_DECREASE`): after 18 iterations on the full-size rig-like
@@ -299,21 +289,11 @@ def levels_of(data: Dataset, fnomin: float) -> Levels:
 
 def fit(
     dataset: Dataset,
-    start: Optional[Tyre] = None,
-    stages: Sequence[str] = STAGE_NAMES,
-    fixed: Sequence[str] = (),
-    bounds: Optional[Mapping[str, Tuple[float, float]]] = None,
-    loss: str = "linear",
-    progress: Optional[ProgressCallback] = None,
+    settings: Optional[FitSettings] = None,
     *,
-    f_scale: float = 0.02,
-    max_samples: int = MAX_SAMPLES,
-    max_iterations: int = 150,
-    alpha_pure: float = math.radians(1.0),
-    kappa_pure: float = 0.02,
-    refine: bool = True,
-    refine_samples: int = 20000,
-    size: Optional[str] = None,
+    start: Optional[Tyre] = None,
+    progress: Optional[ProgressCallback] = None,
+    **changes: Any,
 ) -> FitResult:
     """Fit Magic Formula parameters to measured data, stage by stage.
 
@@ -323,41 +303,18 @@ def fit(
         Measured (preferably conditioned) samples, ISO-W, SI; needs ``fz`` and the channels of the stages.
         Side-slip sweeps of a free-rolling tyre are fitted at kappa = 0
         (:func:`tyrekit.fit.condition.free_rolling`).
+    settings : FitSettings, optional
+        How to fit (:class:`tyrekit.fit.settings.FitSettings`: stages, fixed keys, bounds, loss, samples,
+        refinement, ...); default its defaults. The stages run in the fixed order, and without the refinement a
+        stage listed in :data:`tyrekit.fit.stages.REFITS` is fitted again after the later stage it depends on.
     start : Tyre, optional
         Starting tyre; its values are the start of every fitted parameter and the value of every other one
         (FNOMIN, R0, ...). Default: :func:`tyrekit.fit.start.generic_start` of the data, with each stage's seeds
         read from the curves (peak, slope, asymptote per load step).
-    stages : sequence of str
-        Names of the stages to run (:data:`tyrekit.fit.stages.STAGE_NAMES`); run in the fixed order, and without
-        ``refine``, a stage listed in :data:`tyrekit.fit.stages.REFITS` is fitted again after the later stage it
-        depends on.
-    fixed : sequence of str
-        .tir keys never fitted.
-    bounds : Mapping[str, (float, float)], optional
-        (low, high) per .tir key, replacing :data:`tyrekit.fit.stages.BOUNDS` for those keys.
-    loss : str
-        ``least_squares`` loss: "linear" (least squares) or a robust one ("soft_l1", "huber", ...).
     progress : callable, optional
         Called with a :class:`Progress` when a stage starts, at each iteration and when it is done.
-    f_scale : float
-        Residual scale of a robust loss, as a fraction of the channel's peak [-].
-    max_samples : int
-        Largest number of samples a stage fits (an even subset of its domain when it has more).
-    max_iterations : int
-        Most residual evaluations of the optimiser per pass (each stage first fits the parameters that need no
-        load, camber or pressure steps, then all of its free parameters).
-    alpha_pure : float
-        |alpha| up to which a sample counts as pure longitudinal slip [rad].
-    kappa_pure : float
-        |kappa| up to which a sample counts as pure side slip [-].
-    refine : bool
-        After the force and moment stages, fit all their parameters again together on F_x, F_y and M_z of every
-        kind of sweep, before the M_x and M_y stages.
-    refine_samples : int
-        Largest number of samples the refinement fits (an even subset of all when there are more).
-    size : str, optional
-        Tyre size ("16x7.5-10", "205/60R15") or unloaded radius [m] for the generic start's UNLOADED_RADIUS
-        (:func:`tyrekit.fit.start.generic_start`); ignored with ``start``.
+    **changes : Any
+        Fields of ``settings`` changed for this fit (``stages=["fy0"]``, ``refine=False``, ...).
 
     Returns
     -------
@@ -371,46 +328,47 @@ def fit(
     """
     from scipy.optimize import least_squares
 
-    wanted = check_options(stages, fixed, bounds, loss)
+    chosen = (settings or FitSettings()).but(**changes)
+    wanted = chosen.stages
     if "fz" not in dataset or len(dataset) == 0:
         raise FitError(f"{dataset.source or 'dataset'}: no samples with a normal load fz")
     all_bounds = dict(BOUNDS)
-    all_bounds.update({k.upper(): (float(lo), float(hi)) for k, (lo, hi) in (bounds or {}).items()})
-    fixed_set = {k.upper() for k in fixed}
+    all_bounds.update(chosen.bounds)
+    kappa_pure = chosen.kappa_pure
     notes: List[str] = []
     with _single_threaded_blas():
         dataset = _evaluable(free_rolling(dataset, kappa_pure))
         offsets = list(overlap_offsets(dataset))
         dataset = remove(dataset, offsets)
         if start is None:
-            tyre, start_notes = generic_start(dataset, size)
+            tyre, start_notes = generic_start(dataset, chosen.size)
             notes += [f"start: {n}" for n in start_notes]
         else:
             tyre = parse_tir(start.to_tir_string(), "start")
             set_ranges(tyre, dataset)
         outcomes: List[StageOutcome] = []
-        settings = _Settings(
+        inner = _Settings(
             least_squares,
-            frozenset(fixed_set),
+            frozenset(chosen.fixed),
             all_bounds,
-            loss,
-            f_scale,
-            max_samples,
-            max_iterations,
-            alpha_pure,
+            chosen.loss,
+            chosen.f_scale,
+            chosen.max_samples,
+            chosen.max_iterations,
+            chosen.alpha_pure,
             kappa_pure,
             progress,
         )
 
         def run(st: Stage, refits: bool) -> None:
-            outcomes.append(_run_stage(settings, st, tyre, dataset, start is None))
+            outcomes.append(_run_stage(inner, st, tyre, dataset, start is None))
             if outcomes[-1].skipped or not refits:
                 return
             for name, domain in REFITS.get(st.name, ()):
                 done = next((i for i, o in enumerate(outcomes) if o.stage == name and not o.skipped), None)
                 if done is not None:
                     again = _run_stage(
-                        replace(settings, fixed=settings.fixed | set(outcomes[done].passed_over)),
+                        replace(inner, fixed=inner.fixed | set(outcomes[done].passed_over)),
                         replace(stage(name), domain=domain),
                         tyre,
                         dataset,
@@ -418,12 +376,12 @@ def fit(
                     )
                     outcomes[done] = _refitted(outcomes[done], again, st.name)
 
-        refining = refine and any(name in REFINED_STAGES for name in wanted)
+        refining = chosen.refine and any(name in REFINED_STAGES for name in wanted)
         for st in STAGES:
             if st.name in wanted and st.name in REFINED_STAGES:
                 run(st, not refining)
         if refining:
-            outcomes.append(_refine(replace(settings, max_samples=refine_samples), tyre, dataset, outcomes))
+            outcomes.append(_refine(replace(inner, max_samples=chosen.refine_samples), tyre, dataset, outcomes))
         for st in STAGES:
             if st.name in wanted and st.name not in REFINED_STAGES:
                 run(st, True)
@@ -448,7 +406,7 @@ def fit(
             for m in stage_metrics(
                 st,
                 dataset,
-                domain_mask(dataset, st.domain, alpha_pure, kappa_pure),
+                domain_mask(dataset, st.domain, chosen.alpha_pure, kappa_pure),
                 lambda d, c: model_outputs(tyre, d, (c,))[0],
             )
         )
@@ -470,7 +428,7 @@ def fit(
             report=report,
             stages=tuple(outcomes),
             data=dataset,
-            alpha_pure=alpha_pure,
+            alpha_pure=chosen.alpha_pure,
             kappa_pure=kappa_pure,
             notes=tuple(notes),
         )
@@ -538,50 +496,6 @@ def _evaluable(data: Dataset) -> Dataset:
             )
             out |= mask
     return data.select(~out) if out.any() else data
-
-
-def check_options(
-    stages: Sequence[str],
-    fixed: Sequence[str] = (),
-    bounds: Optional[Mapping[str, Tuple[float, float]]] = None,
-    loss: str = "linear",
-) -> Tuple[str, ...]:
-    """Check the options of :func:`fit`.
-
-    Parameters
-    ----------
-    stages : sequence of str
-        Stage names.
-    fixed : sequence of str
-        .tir keys never fitted.
-    bounds : Mapping[str, (float, float)], optional
-        (low, high) per .tir key.
-    loss : str
-        The ``least_squares`` loss.
-
-    Returns
-    -------
-    tuple of str
-        The stage names.
-
-    Raises
-    ------
-    FitError
-        Naming the first bad option.
-    """
-    known = {row.name for row in PARAMETERS}
-    for name in stages:
-        if name not in STAGE_NAMES:
-            raise FitError(f"unknown stage {name!r}; stages: {', '.join(STAGE_NAMES)}")
-    for key in list(fixed) + list(bounds or {}):
-        if key.upper() not in known:
-            raise FitError(f"unknown parameter {key!r} (a .tir key such as PCX1)")
-    for key, (lo, hi) in (bounds or {}).items():
-        if not lo < hi:
-            raise FitError(f"bounds of {key}: low {lo} must be below high {hi}")
-    if loss not in LOSSES:
-        raise FitError(f"unknown loss {loss!r}; losses: {', '.join(LOSSES)}")
-    return tuple(stages)
 
 
 def _refitted(first: StageOutcome, again: StageOutcome, after: str) -> StageOutcome:
@@ -1063,7 +977,7 @@ class _Problem:
 
 
 def load_files(
-    paths: Sequence[PathLike], conditioning: Union[Mapping[str, object], bool, None] = None, slip: str = "SL"
+    paths: Sequence[PathLike], conditioning: Union[Conditioning, bool, None] = None, slip: str = "SL"
 ) -> Dataset:
     """Read measurement files and condition them.
 
@@ -1071,9 +985,9 @@ def load_files(
     ----------
     paths : sequence of str or os.PathLike
         The files, read by :func:`tyrekit.io.read_many`.
-    conditioning : Mapping[str, object] or bool, optional
-        Keyword arguments of :func:`tyrekit.fit.condition` (e.g. ``{"drift": "reference"}``); None or True: its
-        defaults; False: not conditioned.
+    conditioning : Conditioning or bool, optional
+        How they are conditioned (:func:`tyrekit.fit.condition`); None or True: its defaults; False: not
+        conditioned.
     slip : str
         The TTC slip ratio read as kappa, "SL" or "SR".
 
@@ -1088,15 +1002,17 @@ def load_files(
     data = read_many(paths, slip=slip)
     if conditioning is False:
         return data
-    return condition(data, **(conditioning if isinstance(conditioning, Mapping) else {}))  # type: ignore[arg-type]
+    return condition(data, conditioning if isinstance(conditioning, Conditioning) else None)
 
 
 def fit_files(
     paths: Sequence[PathLike],
+    settings: Optional[FitSettings] = None,
+    *,
     start: Optional[PathLike] = None,
-    conditioning: Union[Mapping[str, object], bool, None] = None,
+    conditioning: Union[Conditioning, bool, None] = None,
     slip: str = "SL",
-    **options: object,
+    **changes: Any,
 ) -> FitResult:
     """Read, condition and fit measurement files in one call.
 
@@ -1106,14 +1022,16 @@ def fit_files(
     ----------
     paths : sequence of str or os.PathLike
         The measurement files.
+    settings : FitSettings, optional
+        How to fit; default its defaults.
     start : str or os.PathLike, optional
         A .tir to start from; default the fitter's own start.
-    conditioning : Mapping[str, object] or bool, optional
+    conditioning : Conditioning or bool, optional
         How the files are conditioned (see :func:`load_files`).
     slip : str
         The TTC slip ratio read as kappa, "SL" or "SR".
-    **options : object
-        Keyword arguments of :func:`fit`.
+    **changes : Any
+        Fields of ``settings`` changed for this fit.
 
     Returns
     -------
@@ -1122,7 +1040,7 @@ def fit_files(
     """
     data = load_files(paths, conditioning, slip)
     tyre = read_tir(os.fspath(start)) if start is not None else None
-    return fit(data, start=tyre, **options)  # type: ignore[arg-type]
+    return fit(data, settings, start=tyre, **changes)
 
 
 def assess(

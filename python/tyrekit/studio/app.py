@@ -79,6 +79,9 @@ class Studio:
         }
         self.stages = pn.widgets.CheckButtonGroup(label="stages", options=list(STAGE_NAMES), value=list(STAGE_NAMES))
         self.from_edited = pn.widgets.Checkbox(label="start from the tyre in Explore", value=False)
+        self.fixed = pn.widgets.MultiChoice(
+            label="parameters kept at the start's value (not fitted)", options=sorted(self.session.tyre.params)
+        )
         self.compare_with = pn.widgets.MultiChoice(label="measure beside the fit (property files opened)", options=[])
         self.report_download = pn.widgets.FileDownload(
             callback=self._report_file, filename="fit-report.pdf", label="Download the report (PDF)", disabled=True
@@ -115,6 +118,7 @@ class Studio:
         }
         self.measured_sources = {(o, s): ColumnDataSource({"x": [], "y": []}) for o, s, _, _ in CURVES}
         self.ellipse_sources = [ColumnDataSource({"x": [], "y": []}) for _ in ELLIPSE_ALPHAS_DEG]
+        self.mz_fx_sources = [ColumnDataSource({"x": [], "y": []}) for _ in ELLIPSE_ALPHAS_DEG]
         download = pn.widgets.FileDownload(callback=self._tir_file, filename="tyrekit.tir", label="Download .tir")
         sheet = pn.widgets.FileDownload(
             callback=self._datasheet_file, filename="datasheet.pdf", label="Download the datasheet (PDF)"
@@ -165,7 +169,7 @@ class Studio:
                     "Fit",
                     pn.Column(
                         pn.Row(self.stages),
-                        pn.Row(self.from_edited, self.compare_with),
+                        pn.Row(self.from_edited, self.compare_with, self.fixed),
                         pn.Row(self.run_button, self.cancel_button, self.report_download),
                         self.progress,
                         self.rms,
@@ -180,15 +184,19 @@ class Studio:
                         pn.Row(self.key, self.value, set_button, undo_button, reset_button),
                         self.slider,
                         pn.Row(self.overlay, download, sheet),
-                        pn.Row(*self._curve_figures()),
-                        pn.Row(
-                            pn.Column(self.any_input, self.any_output),
+                        pn.FlexBox(
+                            *self._curve_figures(),
                             pn.pane.Bokeh(self.any_figure),
-                            pn.pane.Markdown(
-                                "The edited tyre (solid) and the other tyres chosen (dashed) at FNOMIN, zero slip and "
-                                "camber, NOMPRES and LONGVL, the input swept over its range.",
-                                width=260,
+                            pn.Column(
+                                self.any_input,
+                                self.any_output,
+                                pn.pane.Markdown(
+                                    "Any output against any input: the edited tyre (solid) and the other tyres "
+                                    "chosen (dashed) at FNOMIN, zero slip and camber, NOMPRES and LONGVL.",
+                                    width=200,
+                                ),
                             ),
+                            sizing_mode="stretch_width",
                         ),
                         self.parameters,
                     ),
@@ -265,6 +273,11 @@ class Studio:
         fig = figure(title="F_x against F_y, slip-ratio sweeps", height=300, width=380, x_axis_label="F_y [N]")
         for source, colour, alpha in zip(self.ellipse_sources, Category10_10, ELLIPSE_ALPHAS_DEG):
             fig.line("x", "y", source=source, color=colour, line_width=2, legend_label=f"alpha {alpha:g} deg")
+        panes.append(pn.pane.Bokeh(fig))
+        fig = figure(title="M_z against F_x, slip-ratio sweeps", height=300, width=380, x_axis_label="F_x [N]")
+        for source, colour, alpha in zip(self.mz_fx_sources, Category10_10, ELLIPSE_ALPHAS_DEG):
+            fig.line("x", "y", source=source, color=colour, line_width=2, legend_label=f"alpha {alpha:g} deg")
+        fig.yaxis.axis_label = "M_z [N m]"
         panes.append(pn.pane.Bokeh(fig))
         return panes
 
@@ -353,9 +366,12 @@ class Studio:
             self.check_table.value = checks
         self._draw_block()
         kappa = np.linspace(-0.3, 0.3, 200)
-        for source, alpha in zip(self.ellipse_sources, ELLIPSE_ALPHAS_DEG):
-            out = tyre.steady_state(fnomin, kappa=kappa, alpha=math.radians(alpha), outputs=("fx", "fy"), limits=False)
-            _replace(source, {"x": out.fy, "y": out.fx})
+        for ellipse, mz_fx, alpha in zip(self.ellipse_sources, self.mz_fx_sources, ELLIPSE_ALPHAS_DEG):
+            out = tyre.steady_state(
+                fnomin, kappa=kappa, alpha=math.radians(alpha), outputs=("fx", "fy", "mz"), limits=False
+            )
+            _replace(ellipse, {"x": out.fy, "y": out.fx})
+            _replace(mz_fx, {"x": out.fx, "y": out.mz})
         self.tyre_title.object = f"### {s.tyre_name}: {tyre.format}, FNOMIN {fnomin:g} N, {len(s.history)} edit(s)"
         failures = check(tyre)
         self.conditions.object = (
@@ -486,8 +502,8 @@ class Studio:
             return
         value = self.session.tyre.params[key]
         self.value.value = f"{value:.10g}"
-        span = max(abs(value), 1.0)
-        self.slider.param.update(start=value - span, end=value + span, step=span / 100, value=value, disabled=False)
+        low, high = slider_range(key, value)
+        self.slider.param.update(start=low, end=high, step=(high - low) / 200, value=value, disabled=False)
 
     def _typed(self, _: Any) -> None:
         self._set(self.key.value_input or self.key.value, self.value.value_input or self.value.value)
@@ -520,7 +536,9 @@ class Studio:
 
     def _run_fit(self, _: Any) -> None:
         try:
-            self.session.start_fit(self.stages.value, self.from_edited.value, self.compare_with.value)
+            self.session.start_fit(
+                self.stages.value, self.from_edited.value, self.compare_with.value, fixed=self.fixed.value
+            )
         except ValueError as e:
             self.session.messages.append(Message("error", f"fit: {e}"))
             self.show_messages()
@@ -562,6 +580,32 @@ class Studio:
 
     def _datasheet_file(self) -> io.BytesIO:
         return io.BytesIO(self.session.datasheet_pdf())
+
+
+def slider_range(key: str, value: float) -> Tuple[float, float]:
+    """The slider's span for a parameter: its physical range where the fitter bounds it
+    (:data:`tyrekit.fit.stages.BOUNDS`, the unbounded side taken as the value +- max(|value|, 1)), else the value
+    +- max(|value|, 1); always holding the value.
+
+    Parameters
+    ----------
+    key : str
+        The .tir key.
+    value : float
+        Its value now.
+
+    Returns
+    -------
+    (float, float)
+        low, high.
+    """
+    from tyrekit.fit.stages import BOUNDS
+
+    span = max(abs(value), 1.0)
+    low, high = BOUNDS.get(key, (-math.inf, math.inf))
+    low = min(low if math.isfinite(low) else value - span, value)
+    high = max(high if math.isfinite(high) else value + span, value)
+    return (low, high) if high > low else (value - span, value + span)
 
 
 def _replace(source: ColumnDataSource, data: Dict[str, Any]) -> None:

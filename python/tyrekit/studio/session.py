@@ -70,7 +70,8 @@ class Message:
 class FitJob:
     """A fit running in a background thread: its progress, and its result or error when it ends."""
 
-    stages: Tuple[str, ...]
+    settings: object
+    """The :class:`tyrekit.fit.FitSettings` it fits with."""
     state: str = "running"
     """"running", "done", "failed" or "cancelled"."""
     stage: str = ""
@@ -519,7 +520,11 @@ class Session:
     # -- the fit -----------------------------------------------------------------------------------------------
 
     def start_fit(
-        self, stages: Sequence[str], start_from_edited: bool = False, compare_with: Sequence[str] = ()
+        self,
+        stages: Sequence[str],
+        start_from_edited: bool = False,
+        compare_with: Sequence[str] = (),
+        fixed: Sequence[str] = (),
     ) -> FitJob:
         """Fit the kept samples in a background thread; :attr:`job` follows it.
 
@@ -532,6 +537,8 @@ class Session:
         compare_with : sequence of str
             Property files opened (:attr:`tyres`) measured beside the fit on the same samples
             (:func:`tyrekit.fit.compare`).
+        fixed : sequence of str
+            .tir keys kept at the start's value (the ``fixed`` of :func:`tyrekit.fit.fit`).
 
         Returns
         -------
@@ -543,18 +550,18 @@ class Session:
         ValueError
             Without measurement data, while another fit runs, for an unknown stage or a tyre not opened.
         """
-        from tyrekit.fit.fitter import check_options
+        from tyrekit.fit.settings import FitSettings
 
         data = self.kept()
         if data is None or len(data) == 0:
             raise ValueError("open a measurement file first")
         if self.job is not None and self.job.state == "running":
             raise ValueError("a fit is running: wait for it or cancel it")
-        check_options(list(stages))
+        settings = FitSettings(stages=tuple(stages), fixed=tuple(fixed))
         missing = [name for name in compare_with if name not in self.tyres]
         if missing:
             raise ValueError(f"not opened: {', '.join(missing)}")
-        job = FitJob(tuple(stages))
+        job = FitJob(settings)
         start = _copy(self.tyre) if start_from_edited else None
         others = {name: self.tyres[name] for name in compare_with}
         job.thread = threading.Thread(
@@ -581,7 +588,7 @@ class Session:
         try:
             with warnings.catch_warnings(record=True) as caught:
                 warnings.simplefilter("always")
-                result = fit(data, start=start, stages=job.stages, progress=progress)
+                result = fit(data, job.settings, start=start, progress=progress)  # type: ignore[arg-type]
                 if others:
                     result = compare(result, others)
             job.warnings = tuple(dict.fromkeys(str(w.message) for w in caught))
