@@ -19,9 +19,10 @@ DATA = Path(__file__).parent / "data"
 FILES = ("MagicFormula61_Parameters", "PacejkaBook_App3_205_60R15")
 MODES = (111, 121, 211, 112, 212)
 TURN_SLIP_MODES = (112, 212)
-SEED_NOT_MFEVAL = ("Mz", "Mzr")
-"""Columns not compared in the turn-slip modes: tyrekit follows the seed's K_zgammar0 (4.99) where MFeval has a
-defect (docs/mfeval.md#kzgr0; infinite M_z at F_z = F_zo for PacejkaBook_App3). The Rust tests check the seed's form."""
+BOOK_NOT_MFEVAL = ("Mz", "Mzr")
+"""Columns not compared in the turn-slip modes: tyrekit follows K_zgammar0 (4.99) of Pacejka (2012) where MFeval has a
+defect (docs/mfeval.md#kzgr0; infinite M_z at F_z = F_zo for PacejkaBook_App3). The Rust tests check the printed
+form."""
 INPUT_COLUMNS = ("Fz_in", "kappa_in", "alpha_in", "gamma_in", "phit_in", "Vx_in", "P_in")
 COMPARED = tuple(c for c in tyrekit.MFEVAL_COLUMNS if c != "iKya")
 REL_TOL = 1e-6
@@ -46,7 +47,7 @@ class Case:
     @property
     def compared(self) -> Tuple[str, ...]:
         """The columns compared with MFeval for this mode."""
-        skip = SEED_NOT_MFEVAL if self.mode in TURN_SLIP_MODES else ()
+        skip = BOOK_NOT_MFEVAL if self.mode in TURN_SLIP_MODES else ()
         return tuple(c for c in COMPARED if c not in skip)
 
     @property

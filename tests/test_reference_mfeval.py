@@ -1,8 +1,8 @@
 """tyrekit against MFeval 4.0.0's outputs (tests/data/REFERENCE_README.md), every row of both files.
 
 Modes 111, 121 and 211 (the groups without turn slip) on all 29 compared columns (iKya excluded); the
-turn-slip modes 112 and 212 (the turnslip_* groups) on all but M_z and M_zr, where tyrekit follows the seed
-and MFeval has a defect (docs/mfeval.md#kzgr0; see mfeval_reference.SEED_NOT_MFEVAL). One mfeval call per
+turn-slip modes 112 and 212 (the turnslip_* groups) on all but M_z and M_zr, where tyrekit follows Pacejka (2012)
+and MFeval has a defect (docs/mfeval.md#kzgr0; see mfeval_reference.BOOK_NOT_MFEVAL). One mfeval call per
 (file, mode): evaluation is per point, so batching changes nothing. Tolerance |ours - ref| <= 1e-6 |ref| + 1e-6.
 """
 
