@@ -5,8 +5,8 @@ Nominal condition: F_zo = 3000 N, mu_o = 0.8, C_F_alpha_o = 400 N/deg, C_F_gamma
 Part 1: F_y(alpha) at F_z = 4000 N, mu = 0.9, gamma = 4 deg, F_x = 2000 N.
 Part 2: F_y(F_x) at alpha = 2, 4, 6, 8 deg with mu = mu_o, F_z = F_zo, gamma = 0.
 
-Figure 4.35, which holds the remaining data, is missing from the seed text: the stand-ins are printed (and are
-those of crates/tyrekit-core/src/similarity/exercises.rs).
+Figure 4.35, which holds the remaining data, is missing from the transcription of Pacejka (2012) used here: the
+stand-ins are printed (and are those of crates/tyrekit-core/src/similarity/exercises.rs).
 
 Usage: python examples/exercise_4_1.py [outdir]
 """
@@ -26,7 +26,7 @@ def main() -> None:
     x = Similarity.exercise_4_1()
     s = x.model
     stiffness, peak = s.stiffness_factors, s.peak_factors
-    assert stiffness is not None and peak is not None, "exercise 4.1 has a seed reference"
+    assert stiffness is not None and peak is not None, "exercise 4.1 has the curves of section 4.2 as its reference"
     (_, b_y0, _), (_, d_y0, _) = stiffness, peak
     print("NOTE: " + EXERCISE_4_1_STAND_INS + ".")
     print(f"reference F_yo (4.6)-(4.8): B_yo = {b_y0:.4f} 1/rad, C_y = 1.3, D_yo = mu_o F_zo = {d_y0:.1f} N, E_y = -1")

@@ -6,8 +6,9 @@ Part 1: B, C, D, E of F_xo(kappa), F_yo(tan alpha), M_zo(tan alpha) at F_zo = 40
 Part 2: pure slip F_x(kappa), F_y(alpha), M_z(alpha) at F_z = 2000, 4000, 6000 N, mu = mu_o, gamma = 0,
 similarity (4.21)-(4.26).
 Part 3: combined slip F_y(F_x), M_z(F_x) at F_z = 6000 N, alpha = 2 and 8 deg, kappa from -1 to +1, (4.27)-(4.40)
-with c_9 a_o = 2e-5 F_zo and c_10 = 0 (part 3's text is cut off in the seed after "Use Eqns (4.27-"; the model
-of crates/tyrekit-core/src/similarity/exercises.rs, theoretical slip with (4.30a), is used).
+with c_9 a_o = 2e-5 F_zo and c_10 = 0 (part 3's text is cut off in the transcription of Pacejka (2012) used here
+after "Use Eqns (4.27-"; the model of crates/tyrekit-core/src/similarity/exercises.rs, theoretical slip with
+(4.30a), is used).
 
 Usage: python examples/exercise_4_2.py [outdir]
 """

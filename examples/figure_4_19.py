@@ -2,7 +2,7 @@
 hypothetical parameters of Table 4.2.
 
 Table 4.2's operating data: F_z = F_zo = 3000 N, R_o = 0.3 m, R_e = R_o, a = 0.1 m (half the contact length),
-so a*phi_t = 0.1 m * phi_t. Not given by the seed, assumed here: inflation pressure = NOMPRES (so every pressure
+so a*phi_t = 0.1 m * phi_t. Not given by Pacejka (2012), assumed here: inflation pressure = NOMPRES (so every pressure
 term vanishes), forward speed V_x = LONGVL = 16.7 m/s (the spin (4.76) does not depend on it at zero camber),
 wheel speed omega = V_x (1 + kappa)/R_o (R_e = R_o). Table 4.2 errata of docs/errata.md#table-4-2 applied:
 q_Dtphi1 = 10 (QDTP1), q_Crphi1 = 0.2, q_Crphi2 = 0.1, p_Dxphi2 = p_Dxphi3 = 0, p_Dyphi3 = p_Dyphi4 = 0. Parameters
@@ -10,9 +10,9 @@ not in the table keep tyrekit's defaults, which are 0 for every one that would a
 the weighting functions without E, as in (4.64)).
 
 Signs: the engine works in ISO-W, but Table 4.2 is written in the book's signs (p_Ky1 = +10), so F_y > 0 and
-M_z < 0 for alpha > 0 as in the seed's figures. phi_t is the engine's turn-slip input [1/m].
+M_z < 0 for alpha > 0 as in the book's figures. phi_t is the engine's turn-slip input [1/m].
 
-Main figure: variant "book" (the seed's printed equations, which the figure was computed with: spin phi of
+Main figure: variant "book" (the printed equations of Pacejka (2012), which the figure was computed with: spin phi of
 (4.76), E_Drphi = q_Drphi2 = -1.5 of (4.97), the correct K_zgammar0 of (4.99)). A second PNG draws the same with
 variant "mf-tyre" (TNO's MF-Tyre forms), because the two differ visibly: at alpha = 90 deg the book's M_z is 0
 (the cos'alpha factor of (4.E75) and (4.E73) vanishes there), so only mf-tyre shows the spin moment M_z_phi90 of

@@ -1,7 +1,7 @@
 """Figure 4.26 (Pacejka 2012, section 4.3.5): overturning couple due to side slip, M_x = -F_z(y_1 + y_2)
 (4.122)-(4.124), with the parameters of Table 4.3 and its side force (4.E19)-(4.E26), at several loads.
 
-The seed does not list the loads of the figure; F_z = 0.25, 0.5, 1, 1.5, 2 F_zo (F_zo = 4.4 kN) are drawn.
+Pacejka (2012) does not list the loads of the figure; F_z = 0.25, 0.5, 1, 1.5, 2 F_zo (F_zo = 4.4 kN) are drawn.
 
 Usage: python examples/figure_4_26.py [outdir]
 """

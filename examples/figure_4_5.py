@@ -2,7 +2,7 @@
 similarity method, and F_x vs kappa (not affected by camber). F_z = F_zo = 3000 N, mu_y = mu_yo = 1,
 mu_x = mu_xo = 1.26 (Table 4.1).
 
-The seed does not give the camber angle of the figure ("a (small) camber angle"); gamma = 5 deg is assumed.
+Pacejka (2012) does not give the camber angle of the figure ("a (small) camber angle"); gamma = 5 deg is assumed.
 Curve 0: the reference; curve 1: moved to the left over S_Hy = (C_F_gamma/C_F_alpha) gamma (4.17); curve 2
 (M_z only): plus the residual torque (4.26), the vertical shift (4.19) decaying as 1/(1 + c_7 alpha^2).
 

@@ -2,7 +2,7 @@
 a new load and camber angle, computed with the similarity method (4.27)-(4.40), slip angle as parameter.
 
 Table 4.1 reference (c_9 = 0.3, c_10 = 0, c_11 = 4), theoretical slip (4.27a,b) with F_xo read through (4.30a).
-The seed does not give the load and camber of the figure; F_z = 4000 N and gamma = 2 deg are assumed. Each
+Pacejka (2012) does not give the load and camber of the figure; F_z = 4000 N and gamma = 2 deg are assumed. Each
 curve sweeps kappa from -1 (lock) to +1 at constant alpha.
 
 Usage: python examples/figure_4_7.py [outdir]

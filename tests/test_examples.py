@@ -1,5 +1,5 @@
 """Run every example script into a temporary directory; check its PNGs and the numbers it prints against what
-the seed states (Pacejka 2012, chapter 4) where it states any."""
+Pacejka (2012), chapter 4, states where it states any."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Properties the seed states for every Magic Formula tyre, checked with hypothesis on random tyres and inputs.
+"""Properties Pacejka (2012) states for every Magic Formula tyre, checked with hypothesis on random tyres and inputs.
 
 - Combined slip reduces to pure slip (4.E50, 4.E58: G_xalpha = 1 at alpha = 0, G_ykappa = 1 and S_Vykappa = 0 at
   kappa = 0): the combined-slip coefficients change nothing there.

@@ -1,5 +1,5 @@
-"""tyrekit.curve, tyrekit.similarity, tyrekit.overturning and ``tyrekit curve`` against what the seed states
-(Pacejka 2012, sections 4.2, 4.3.1, 4.3.5; Tables 4.1 and 4.3; Exercise 4.2's data)."""
+"""tyrekit.curve, tyrekit.similarity, tyrekit.overturning and ``tyrekit curve`` against what Pacejka (2012) states
+(sections 4.2, 4.3.1, 4.3.5; Tables 4.1 and 4.3; Exercise 4.2's data)."""
 
 from __future__ import annotations
 
@@ -186,7 +186,7 @@ def test_camber_shift_and_residual_torque():
     assert s.mz_pure(0.0, gamma=gamma) == pytest.approx(s.c_m_gamma(3000.0) * gamma, rel=2e-3)
 
 
-def test_combined_slip_limits_the_seed_states():
+def test_combined_slip_limits_the_book_states():
     # "(1) in pure slip situations": combined slip at kappa = 0 or alpha = 0 returns the pure-slip curves
     s = Similarity.table_4_1(slip="practical", lateral_argument="tangent")
     alpha = np.radians(np.linspace(-15, 15, 31))
@@ -203,7 +203,7 @@ def test_combined_slip_limits_the_seed_states():
     assert f.fx / f.fy == pytest.approx(-1.0 / np.tan(a), rel=2e-3)
 
 
-def test_fx_input_limits_the_seed_states():
+def test_fx_input_limits_the_book_states():
     s = Similarity.table_4_1()
     mu, fz = 1.0, 3000.0
     # below (4.44): cornering stiffness mu F_z at wheel lock, vanishing at F_x -> mu F_z, C_F_alpha(F_z) at 0

@@ -80,8 +80,8 @@ def mfeval(
         MFeval's three digits. Hundreds: 1 = limit checks on, 2 = off. Tens: 1 = alpha* = alpha,
         gamma* = gamma; 2 = alpha* = tan(alpha) sgn(Vx), gamma* = sin(gamma) (MFeval's "book" switch, which
         keeps the MF-Tyre forms, docs/mf-tyre-forms.md#mfeval-book-switch). Units: 1 = no turn slip, 2 = turn
-        slip (tyrekit follows the seed's K_zgammar0 (4.99) where MFeval has a defect, docs/mfeval.md#kzgr0, so M_z
-        and M_zr differ from MFeval's in that mode). The mode becomes a :class:`tyrekit.Options`.
+        slip (tyrekit follows K_zgammar0 (4.99) of Pacejka (2012) where MFeval has a defect, docs/mfeval.md#kzgr0,
+        so M_z and M_zr differ from MFeval's in that mode). The mode becomes a :class:`tyrekit.Options`.
 
     Returns
     -------

@@ -2,12 +2,12 @@
 
 Off-nominal pure slip (4.21)-(4.26), combined slip with kappa as input (4.27)-(4.40) and combined slip with the
 longitudinal force as input (4.41)-(4.48), all by stretching and shifting reference pure-slip curves taken at
-the nominal load F_zo. The reference is either the seed's Magic Formula curves with the parameters of Table 4.1
-(:meth:`Similarity.table_4_1`) or a Magic Formula tyre at its FNOMIN (:meth:`Similarity.from_tyre`).
+the nominal load F_zo. The reference is either the Magic Formula curves of Pacejka (2012) with the parameters of
+Table 4.1 (:meth:`Similarity.table_4_1`) or a Magic Formula tyre at its FNOMIN (:meth:`Similarity.from_tyre`).
 
-Signs follow the reference: the seed's curves are in the book's axes (F_y > 0 and M_z < 0 for alpha > 0), an MF
-tyre is in ISO-W. SI units: N, N m, rad. Methods take numpy array-likes, broadcast them and return float64
-arrays of the broadcast shape (0-d for scalars).
+Signs follow the reference: the curves of Pacejka (2012) are in the book's axes (F_y > 0 and M_z < 0 for
+alpha > 0), an MF tyre is in ISO-W. SI units: N, N m, rad. Methods take numpy array-likes, broadcast them and
+return float64 arrays of the broadcast shape (0-d for scalars).
 """
 
 from __future__ import annotations
@@ -129,7 +129,7 @@ class Similarity:
         lock_eps: float = 1e-3,
         n: float = 4.0,
     ) -> Similarity:
-        """The seed's reference curves (4.6)-(4.14), (4.20a,b) with the parameters of a Table 4.1.
+        """The reference curves (4.6)-(4.14), (4.20a,b) of Pacejka (2012) with the parameters of a Table 4.1.
 
         Parameters
         ----------
@@ -145,7 +145,7 @@ class Similarity:
         lock_eps : float
             The small positive quantity added to 1 + kappa in (4.27a,b) against wheel lock [-].
         n : float
-            Exponent of (4.42a) (the seed suggests 2-8) [-].
+            Exponent of (4.42a) (Pacejka (2012) suggests 2-8) [-].
 
         Returns
         -------
@@ -225,7 +225,7 @@ class Similarity:
         lock_eps : float
             The small positive quantity added to 1 + kappa in (4.27a,b) against wheel lock [-].
         n : float
-            Exponent of (4.42a) (the seed suggests 2-8) [-].
+            Exponent of (4.42a) (Pacejka (2012) suggests 2-8) [-].
         **changes : Any
             Fields of :class:`tyrekit.Options` that override those of ``options`` (e.g. ``variant="book"``).
 
@@ -259,9 +259,9 @@ class Similarity:
     def exercise_4_1(cls) -> Exercise41:
         """Exercise 4.1's model and data (crates/tyrekit-core/src/similarity/exercises.rs).
 
-        Figure 4.35, which holds C_y, E_y and the shape of C_F_alpha(F_z), is not in the seed text; the
-        stand-ins are Table 4.1's C_y = 1.3, E_y = -1, c_2 = 1.33, with c_1 chosen so that C_F_alpha(F_zo) =
-        400 N/deg (see :data:`EXERCISE_4_1_STAND_INS`).
+        Figure 4.35, which holds C_y, E_y and the shape of C_F_alpha(F_z), is not in the transcription of
+        Pacejka (2012) used here; the stand-ins are Table 4.1's C_y = 1.3, E_y = -1, c_2 = 1.33, with c_1 chosen
+        so that C_F_alpha(F_zo) = 400 N/deg (see :data:`EXERCISE_4_1_STAND_INS`).
         """
         model, (fz1, mu1, g1, fx1), (fz2, mu2, g2), alphas = _core.Similarity.exercise_4_1()
         return Exercise41(cls(model), fz1, mu1, g1, fx1, fz2, mu2, g2, tuple(alphas))
@@ -277,7 +277,7 @@ class Similarity:
 
     @property
     def kind(self) -> str:
-        """ "seed" (Magic Formula curves of section 4.2) or "mf" (an MF tyre)."""
+        """ "seed" (the Magic Formula curves of section 4.2 of Pacejka (2012)) or "mf" (an MF tyre)."""
         return self._core.kind
 
     @property
@@ -302,13 +302,13 @@ class Similarity:
 
     @property
     def stiffness_factors(self) -> Optional[Tuple[float, float, float]]:
-        """(B_xo, B_yo, B_zo) of a seed reference (4.7), (4.11) [1/rad]; None for an MF reference."""
+        """(B_xo, B_yo, B_zo) of the curves of section 4.2 (4.7), (4.11) [1/rad]; None for an MF reference."""
         factors = self._core.seed_factors()
         return None if factors is None else factors[0]
 
     @property
     def peak_factors(self) -> Optional[Tuple[float, float, float]]:
-        """(D_xo, D_yo, D_zo) of a seed reference (4.8), (4.12) [N, N, N m]; None for an MF reference."""
+        """(D_xo, D_yo, D_zo) of the curves of section 4.2 (4.8), (4.12) [N, N, N m]; None for an MF reference."""
         factors = self._core.seed_factors()
         return None if factors is None else factors[1]
 
@@ -645,9 +645,9 @@ class Similarity:
 
 
 EXERCISE_4_1_STAND_INS = (
-    "Figure 4.35 (C_y, E_y and the shape of C_F_alpha(F_z)) is missing from the seed text; stand-ins: "
-    "Table 4.1's C_y = 1.3, E_y = -1 and c_2 = 1.33 in (4.9), c_1 chosen so that C_F_alpha(F_zo) = 400 N/deg, "
-    "C_F_gamma = c_5 F_z with 50 N/deg at F_zo"
+    "Figure 4.35 (C_y, E_y and the shape of C_F_alpha(F_z)) is missing from the transcription of Pacejka (2012) "
+    "used here; stand-ins: Table 4.1's C_y = 1.3, E_y = -1 and c_2 = 1.33 in (4.9), c_1 chosen so that "
+    "C_F_alpha(F_zo) = 400 N/deg, C_F_gamma = c_5 F_z with 50 N/deg at F_zo"
 )
 """What :meth:`Similarity.exercise_4_1` assumes in place of the missing Figure 4.35 data."""
 

@@ -3,7 +3,7 @@
 //!
 //! Each row gives the `.tir` key, its section, the value taken when a file lacks it (docs/parameters.md#defaults:
 //! the defaults MFeval uses, so that its reference outputs can be reproduced), its unit kind (for `[UNITS]`
-//! conversion), whether the steady-state equations use it, and its meaning with the seed's equation number.
+//! conversion), whether the steady-state equations use it, and its meaning with the equation number of Pacejka (2012).
 //! Reading, writing, defaults and documentation all come from this table.
 
 use crate::units::UnitKind;
@@ -23,7 +23,7 @@ pub struct ParamInfo {
     pub unit: UnitKind,
     /// Whether the steady-state equations read this parameter.
     pub used: bool,
-    /// What the parameter means, with the seed equation it enters.
+    /// What the parameter means, with the equation of Pacejka (2012) it enters.
     pub meaning: &'static str,
 }
 

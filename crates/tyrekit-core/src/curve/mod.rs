@@ -20,7 +20,7 @@ use std::f64::consts::FRAC_2_PI;
 /// Why a set of coefficients or curve features cannot be used.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParamError {
-    /// The seed's symbol of the offending quantity.
+    /// The symbol of the offending quantity in Pacejka (2012).
     pub name: &'static str,
     /// Its value.
     pub value: f64,

@@ -1,5 +1,5 @@
 //! Magic Formula 6.1.2 steady-state model (Pacejka 2012, section 4.3.2, (4.E1)-(4.E78)) with the
-//! outputs beyond the seed that MF-Tyre reports (docs/outputs.md).
+//! outputs beyond those of Pacejka (2012) that MF-Tyre reports (docs/outputs.md).
 //!
 //! Inputs and outputs are ISO-W (TYDEX W-axis) at the contact point, SI units.
 
@@ -23,8 +23,8 @@ pub mod variant;
 mod vertical;
 mod vertical_62;
 
-/// The small quantity epsilon of the seed's denominators (4.E6a, 4.E16, 4.E26, 4.E27, 4.E39); MF-Tyre uses
-/// 1e-6 for all of them (docs/inputs-and-limits.md#epsilon).
+/// The small quantity epsilon of the denominators of Pacejka (2012) (4.E6a, 4.E16, 4.E26, 4.E27, 4.E39); MF-Tyre
+/// uses 1e-6 for all of them (docs/inputs-and-limits.md#epsilon).
 pub(crate) const EPS: f64 = 1e-6;
 
 /// sgn x in {-1, 0, +1}.

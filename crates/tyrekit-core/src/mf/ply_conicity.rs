@@ -2,9 +2,9 @@
 //!
 //! A tyre's side force and aligning torque at straight running come from ply-steer (which behaves as a small
 //! slip angle alpha_ply and reverses with the rolling direction) and conicity (a small camber gamma_con, which
-//! does not, and changes sign when the tyre is mounted on the other side of the car). The seed leaves out
-//! (4.112)-(4.114); the relations used here are those reconstructed in docs/errata.md#ply-conicity (D1-D3)
-//! from (4.107)-(4.111) and (4.115)-(4.116).
+//! does not, and changes sign when the tyre is mounted on the other side of the car). The transcription of
+//! Pacejka (2012) leaves out (4.112)-(4.114); the relations used here are those reconstructed in
+//! docs/errata.md#ply-conicity (D1-D3) from (4.107)-(4.111) and (4.115)-(4.116).
 
 use super::evaluate::Model;
 use super::inputs::prepare;
@@ -192,7 +192,7 @@ pub struct Pull {
 /// C_Fgamma gamma_con and M_z = -C_Malpha (alpha + alpha_ply) + C_Mgamma gamma_con per wheel
 /// (docs/errata.md#ply-conicity),
 /// at each wheel's load and the file's nominal pressure and speed. The small couple of the opposite axle forces is
-/// neglected, as in the seed.
+/// neglected, as in Pacejka (2012).
 pub fn straight_ahead(front: [Corner; 2], rear: [Corner; 2]) -> Pull {
     let linear = |c: &Corner| {
         let p = &c.model.p;

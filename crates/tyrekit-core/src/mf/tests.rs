@@ -1,4 +1,5 @@
-//! Engine tests against values computed elsewhere: hand-worked book values and the limiting cases the seed states.
+//! Engine tests against values computed elsewhere: hand-worked book values and the limiting cases Pacejka (2012)
+//! states.
 //! (The MFeval reference outputs are checked by the Python test suite, tests/test_reference_mfeval.py.)
 
 use super::inputs::prepare;
@@ -837,7 +838,8 @@ fn peak_spin_torque_tends_to_its_asymptote_and_starts_with_the_camber_torque_sti
 #[test]
 fn turn_slip_stays_finite_where_mfeval_divides_by_zero() {
     // MFeval: NaN at V_x = 0 (sgn 0 in D_Hyphi), at zero load, and a complex arccos when the argument of (4.104)
-    // exceeds 1 (docs/mfeval.md#turn-slip-guards). The seed's epsilon_r and its "argument < 1" keep these finite.
+    // exceeds 1 (docs/mfeval.md#turn-slip-guards). The epsilon_r of Pacejka (2012) and its "argument < 1" keep
+    // these finite.
     for variant in [Variant::MfTyre, Variant::Book] {
         for limits in [true, false] {
             let m = Model::new(
@@ -1126,7 +1128,7 @@ fn backward_rolling_reverses_the_ply_steer_force_but_not_the_conicity_force() {
 }
 
 #[test]
-fn tyre_pull_follows_the_seed() {
+fn tyre_pull_follows_pacejka_2012() {
     use ply_conicity::{straight_ahead, Corner};
     let m = Model::new(with_offsets(), Options::default()).unwrap();
     let s = m.straight_running(4000.0, m.p.NOMPRES, m.p.LONGVL);

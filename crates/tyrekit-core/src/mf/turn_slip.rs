@@ -12,7 +12,7 @@ use crate::curve;
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2};
 
 /// epsilon_r of (4.98) and (4.104). MF-Tyre leaves it out and so divides 0 by 0 at phi_t = 0 and at zero load
-/// (docs/mfeval.md#turn-slip-guards); the seed's guard keeps those points finite.
+/// (docs/mfeval.md#turn-slip-guards); the guard of Pacejka (2012) keeps those points finite.
 pub(crate) const EPS_R: f64 = 1e-6;
 /// Floor of the spin moment M_z_phi_inf where MF-Tyre finds it negative (docs/mf-tyre-forms.md#spin-moment).
 pub(crate) const MZ_PHI_INF_FLOOR: f64 = 1e-6;
@@ -148,7 +148,7 @@ pub(crate) fn spin_moment(m: &Model, pt: &Point, z: &mut Zeta, muy: f64, g_y_kap
     };
     // (4.103)
     let mz_phi_90 = mz_phi_inf * FRAC_2_PI * (p.QCRP2 * r0 * pt.phit.abs()).atan() * g_y_kappa;
-    // (4.104); the seed asks the argument to stay below 1: held there (MF-Tyre goes complex,
+    // (4.104); Pacejka (2012) asks the argument to stay below 1: held there (MF-Tyre goes complex,
     // docs/mfeval.md#turn-slip-guards).
     let ratio = (mz_phi_90 / (d_r_phi.abs() + EPS_R)).clamp(-1.0, 1.0);
     z.z7 = FRAC_2_PI * ratio.acos();

@@ -1,9 +1,9 @@
 //! Evaluation options, and the one place where the `book` and `mf-tyre` equation variants differ.
 //!
 //! The `mf-tyre` variant is the equation set TNO's MF-Tyre 6.1.2 solver uses (as reproduced by MFeval 4.0);
-//! `book` is the seed's printed set with the errata of docs/errata.md applied. Every difference between them,
-//! listed in docs/mf-tyre-forms.md#differences, is a field of [`Forms`], built in [`Forms::of`]; so are the
-//! differences between the Magic Formula versions (MF 6.1, 6.2, 5.2: docs/mf-tyre-forms.md#versions). The
+//! `book` is the printed set of Pacejka (2012) with the errata of docs/errata.md applied. Every difference
+//! between them, listed in docs/mf-tyre-forms.md#differences, is a field of [`Forms`], built in [`Forms::of`]; so
+//! are the differences between the Magic Formula versions (MF 6.1, 6.2, 5.2: docs/mf-tyre-forms.md#versions). The
 //! equations branch on those fields and nowhere else on the variant or the version.
 
 use crate::tyre::FileFormat;
@@ -14,7 +14,7 @@ pub enum Variant {
     /// The forms of TNO's MF-Tyre 6.1.2 solver, which real `.tir` files were fitted with (docs/mf-tyre-forms.md).
     #[default]
     MfTyre,
-    /// The seed's printed equations (4.E1)-(4.E78), errata of docs/errata.md applied.
+    /// The printed equations (4.E1)-(4.E78) of Pacejka (2012), errata of docs/errata.md applied.
     Book,
 }
 
@@ -112,7 +112,7 @@ impl Default for Options {
 }
 
 impl Options {
-    /// The seed as printed: book forms with alpha* = tan(alpha) sgn(V_x) (4.E3) and gamma* = sin(gamma) (4.E4),
+    /// Pacejka (2012) as printed: book forms with alpha* = tan(alpha) sgn(V_x) (4.E3) and gamma* = sin(gamma) (4.E4),
     /// no limit checks.
     pub fn book() -> Self {
         Options {

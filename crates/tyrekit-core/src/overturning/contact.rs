@@ -1,6 +1,6 @@
 //! Contact centre, loaded radius and overturning couple of a wheel at large camber (4.125)-(4.132),
 //! Figure 4.27. The normal force acts through the lowest point of the cross section; the lateral-compliance
-//! shift is disregarded (as in the seed). Lateral positions y are positive on the side to which the contact
+//! shift is disregarded (as in Pacejka (2012)). Lateral positions y are positive on the side to which the contact
 //! centre C lies from the wheel centre for gamma > 0.
 
 use crate::curve::ParamError;

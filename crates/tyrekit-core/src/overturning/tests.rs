@@ -97,7 +97,7 @@ fn axle_conversions_are_consistent() {
         let fx_free = free_rolling_fx(mz, my, r, g);
         assert!((my * c + mz * s + r * fx_free).abs() < 1e-12);
     }
-    // ignoring F_xa in (4.133) at camber gives a wrong M_z (the seed's warning)
+    // ignoring F_xa in (4.133) at camber gives a wrong M_z (the warning of Pacejka (2012))
     let g = 0.6f64;
     let fx = free_rolling_fx(mz, my, r, g);
     let m_za = mz * g.cos() - my * g.sin();

@@ -26,9 +26,9 @@ pub struct Exercise41 {
 /// Exercise 4.1 with F_zo = 3000 N, mu_o = 0.8, C_F_alpha_o = 400 N/deg, C_F_gamma_o = 50 N/deg.
 ///
 /// Figure 4.35, which holds the rest of the data (C_y, E_y and the shape of C_F_alpha(F_z)), is not in the
-/// seed text. Stand-ins from Table 4.1: C_y = 1.3, E_y = -1 and c_2 = 1.33 in (4.9), with c_1 chosen so that
-/// C_F_alpha(F_zo) = 400 N/deg (c_1 = 5.979). C_F_gamma = c_5 F_z is linear as the exercise says. The M_z
-/// parts (not asked for) keep Table 4.1.
+/// transcription of Pacejka (2012) used here. Stand-ins from Table 4.1: C_y = 1.3, E_y = -1 and c_2 = 1.33 in
+/// (4.9), with c_1 chosen so that C_F_alpha(F_zo) = 400 N/deg (c_1 = 5.979). C_F_gamma = c_5 F_z is linear as the
+/// exercise says. The M_z parts (not asked for) keep Table 4.1.
 pub fn exercise_4_1() -> Result<Exercise41, ParamError> {
     let deg = 1f64.to_radians();
     let t = Table41 {

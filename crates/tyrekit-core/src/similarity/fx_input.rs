@@ -1,8 +1,8 @@
 //! Combined slip with the longitudinal force F_x as input (4.41)-(4.48). One friction coefficient mu for both
 //! directions (the `mu_y` of the [`Condition`]); the reference's mu_yo is the mu_o.
 //!
-//! Deviation from the print: (4.42a) is evaluated with |F_x|/(mu F_z). For the even n the seed's examples use
-//! (n = 4 in Exercise 4.1) this is the printed formula; for odd n the printed one would give phi_x_alpha =
+//! Deviation from the print: (4.42a) is evaluated with |F_x|/(mu F_z). For the even n the examples of Pacejka (2012)
+//! use (n = 4 in Exercise 4.1) this is the printed formula; for odd n the printed one would give phi_x_alpha =
 //! 2^(1/n) at wheel lock and break the property stated below (4.44) that the cornering stiffness equals mu F_z at
 //! F_x = -mu F_z.
 //!
@@ -48,8 +48,8 @@ impl<R: Reference> Similarity<R> {
     }
 
     /// Side force F_y with imposed longitudinal force `fx` [N] and slip angle `alpha` [rad] (4.45), (4.46) [N].
-    /// The friction is `c.mu_y`; F_x must lie within [-mu F_z, mu F_z] (the seed keeps it above -mu F_z cos
-    /// alpha), NaN outside. At |F_x| = mu F_z the side force is 0.
+    /// The friction is `c.mu_y`; F_x must lie within [-mu F_z, mu F_z] (Pacejka (2012) keeps it above -mu F_z
+    /// cos alpha), NaN outside. At |F_x| = mu F_z the side force is 0.
     pub fn fy_fx_input(&self, c: &Condition, fx: f64, alpha: f64) -> f64 {
         if let Some(v) = outside(c.fz, c.mu_y) {
             return if fx.is_nan() { f64::NAN } else { v };

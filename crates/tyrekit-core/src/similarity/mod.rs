@@ -4,8 +4,8 @@
 //!
 //! Sign convention: whatever the reference uses, provided the stiffnesses are its derivatives at zero slip:
 //! C_F_kappa = dF_x/dkappa, C_F_alpha = dF_y/dalpha, C_M_alpha = -dM_z/dalpha (so that t = C_M_alpha/C_F_alpha,
-//! 4.13), C_F_gamma = dF_y/dgamma, C_M_gamma = dM_z/dgamma. The seed's own curves (Table 4.1) are in the book's
-//! axes (F_y > 0 and M_z < 0 for alpha > 0); an MF 6.1 tyre through [`MfReference`] is in ISO-W.
+//! 4.13), C_F_gamma = dF_y/dgamma, C_M_gamma = dM_z/dgamma. The curves of Table 4.1 of Pacejka (2012) are in
+//! the book's axes (F_y > 0 and M_z < 0 for alpha > 0); an MF 6.1 tyre through [`MfReference`] is in ISO-W.
 
 mod combined;
 pub mod exercises;
@@ -58,7 +58,7 @@ pub enum TrailLaw {
     Proportional { per_newton: f64 },
 }
 
-/// The seed's stiffness laws (4.9), (4.13), (4.14), (4.20a), (4.20b).
+/// The stiffness laws of Pacejka (2012) (4.9), (4.13), (4.14), (4.20a), (4.20b).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Laws {
     /// Maximum cornering stiffness p_1 = c_1 c_2 F_zo [N/rad] of C_F_alpha = p_1 sin{2 arctan(F_z/p_2)} (4.9, 4.56).
@@ -135,7 +135,7 @@ impl SeedTyre {
     /// M_zo, the aligning-torque peak D_zo `d_z0` [N m] and the stiffness laws.
     #[allow(
         clippy::too_many_arguments,
-        reason = "the seed's reference quantities, one argument each"
+        reason = "the reference quantities of Pacejka (2012), one argument each"
     )]
     pub fn new(
         fz0: f64,
@@ -385,7 +385,7 @@ pub struct Options {
     pub lateral_argument: LateralArgument,
     /// Slip quantities of the combined-slip model (4.27).
     pub slip: SlipQuantities,
-    /// Exponent n of (4.42a) (the seed suggests 2-8) [-].
+    /// Exponent n of (4.42a) (Pacejka (2012) suggests 2-8) [-].
     pub n: f64,
 }
 

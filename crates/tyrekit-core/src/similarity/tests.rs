@@ -132,7 +132,7 @@ fn camber_shifts_the_side_force_and_adds_the_residual_torque() {
 fn combined_slip_recovers_pure_slip() {
     // Section 4.2.2, extreme case (1). With the Tangent abscissa the pure-slip curves take tan alpha*, as the
     // combined model does. Camber is left out of M_z: (4.26) decays the residual torque with alpha^2 while
-    // (4.40) uses (sigma_eq^y)^2, so the two differ by design of the seed.
+    // (4.40) uses (sigma_eq^y)^2, so the two differ by design of Pacejka (2012).
     let slips = [
         SlipQuantities::Practical,
         SlipQuantities::Theoretical {
