@@ -101,7 +101,7 @@ class Tyre:
     ) -> npt.NDArray[np.float64]: ...
     def straight_running(self, fz: float, p: float, vx: float) -> dict[str, float]: ...
 
-# --- seed models (crates/tyrekit-py/src/seed_models.rs) -------------------------------------------------------
+# --- other models of Pacejka (2012) (crates/tyrekit-py/src/curve.rs, similarity.rs, overturning.rs) -----------
 
 _F = npt.NDArray[np.float64]
 

@@ -23,7 +23,10 @@ use tyrekit_core::tir::{parse_tir, parse_tir_bytes, write_tir, TirError as CoreT
 use tyrekit_core::tyre::{FileFormat, Tyre};
 use tyrekit_core::units::UnitKind;
 
-mod seed_models;
+mod curve;
+mod overturning;
+mod pointwise;
+mod similarity;
 
 pyo3::create_exception!(
     tyrekit,
@@ -773,7 +776,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         })
         .collect::<PyResult<Vec<_>>>()?;
     m.add("PARAMETERS", PyTuple::new(py, rows)?)?;
-    seed_models::register(m)
+    curve::register(m)?;
+    similarity::register(m)?;
+    overturning::register(m)
 }
 
 #[cfg(test)]
