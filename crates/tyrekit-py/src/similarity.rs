@@ -13,8 +13,8 @@ use pyo3::types::{PyDict, PyTuple};
 use tyrekit_core::curve::Curve;
 use tyrekit_core::similarity::exercises::{exercise_4_1, exercise_4_2};
 use tyrekit_core::similarity::{
-    Condition, LateralArgument, MfReference, MomentTerms, Options as SimOptions, Reference,
-    SeedTyre, SigmaAbscissa, Similarity, SlipQuantities, Table41,
+    Condition, CurveReference, LateralArgument, MfReference, MomentTerms, Options as SimOptions,
+    Reference, SigmaAbscissa, Similarity, SlipQuantities, Table41,
 };
 
 /// Accepted values of `lateral_argument`.
@@ -58,7 +58,7 @@ fn similarity_options(
 /// The reference of a similarity model: the Magic Formula curves of Pacejka (2012), section 4.2, or an MF tyre.
 #[derive(Debug, Clone)]
 enum Model {
-    Seed(Box<Similarity<SeedTyre>>),
+    Curves(Box<Similarity<CurveReference>>),
     Mf(Box<Similarity<MfReference>>),
 }
 
@@ -66,7 +66,7 @@ enum Model {
 macro_rules! with_model {
     ($self:expr, $m:ident => $body:expr) => {
         match &$self.inner {
-            Model::Seed($m) => $body,
+            Model::Curves($m) => $body,
             Model::Mf($m) => $body,
         }
     };
@@ -136,7 +136,7 @@ impl PySimilarity {
         let tyre = t.tyre().map_err(|e| param_error(&e))?;
         let model = Similarity::new(tyre, t.moment_terms(), opts).map_err(|e| param_error(&e))?;
         Ok(PySimilarity {
-            inner: Model::Seed(Box::new(model)),
+            inner: Model::Curves(Box::new(model)),
         })
     }
 
@@ -189,7 +189,7 @@ impl PySimilarity {
         let x = exercise_4_1().map_err(|e| param_error(&e))?;
         Ok((
             PySimilarity {
-                inner: Model::Seed(Box::new(x.model)),
+                inner: Model::Curves(Box::new(x.model)),
             },
             (x.part1.fz, x.part1.mu_y, x.part1.gamma, x.part1_fx),
             (x.part2.fz, x.part2.mu_y, x.part2.gamma),
@@ -205,7 +205,7 @@ impl PySimilarity {
         let bcde = |k: &Curve| [k.b, k.c, k.d, k.e];
         Ok((
             PySimilarity {
-                inner: Model::Seed(Box::new(x.model)),
+                inner: Model::Curves(Box::new(x.model)),
             },
             [bcde(&x.fx), bcde(&x.fy), bcde(&x.mz)],
             x.loads,
@@ -218,7 +218,7 @@ impl PySimilarity {
     #[getter]
     fn kind(&self) -> &'static str {
         match self.inner {
-            Model::Seed(_) => "seed",
+            Model::Curves(_) => "seed",
             Model::Mf(_) => "mf",
         }
     }
@@ -240,7 +240,7 @@ impl PySimilarity {
     /// for an MF reference.
     fn seed_factors(&self) -> Option<(Triple, Triple)> {
         match &self.inner {
-            Model::Seed(m) => Some((
+            Model::Curves(m) => Some((
                 m.reference().stiffness_factors(),
                 m.reference().peak_factors(),
             )),

@@ -2,8 +2,8 @@
 //! and plot the results. Angles in the exercises are given in degrees; they are converted to rad here.
 
 use super::{
-    Condition, Laws, MomentTerms, Options, SeedTyre, Shape, Similarity, SlipQuantities, Table41,
-    TrailLaw,
+    Condition, CurveReference, Laws, MomentTerms, Options, Shape, Similarity, SlipQuantities,
+    Table41, TrailLaw,
 };
 use super::{LateralArgument, SigmaAbscissa};
 use crate::curve::{sine_coefficients, Curve, ParamError, PeakBranch, SineFeatures};
@@ -12,7 +12,7 @@ use crate::curve::{sine_coefficients, Curve, ParamError, PeakBranch, SineFeature
 #[derive(Debug, Clone)]
 pub struct Exercise41 {
     /// The model, n = 4 in (4.42a).
-    pub model: Similarity<SeedTyre>,
+    pub model: Similarity<CurveReference>,
     /// Part 1 condition: F_z = 4000 N, mu = 0.9 (as `mu_y`), gamma = 4 deg.
     pub part1: Condition,
     /// Part 1 longitudinal force F_x = 2000 N.
@@ -79,7 +79,7 @@ pub struct Exercise42 {
     /// Part 1: M_zo coefficients, x = tan alpha (B < 0 as in 4.11).
     pub mz: Curve,
     /// The similarity model with these curves (abscissa tan alpha; theoretical slip with (4.30a)).
-    pub model: Similarity<SeedTyre>,
+    pub model: Similarity<CurveReference>,
     /// Part 2 loads 2000, 4000, 6000 N (mu = mu_o, gamma = 0).
     pub loads: [f64; 3],
     /// Part 3 load 6000 N.
@@ -131,7 +131,7 @@ pub fn exercise_4_2() -> Result<Exercise42, ParamError> {
     let (bx, cx, dx, ex) = sine_coefficients(&fx, PeakBranch::Peaked)?; // (4.52), (4.53)
     let (by, cy, dy, ey) = sine_coefficients(&fy, PeakBranch::Peaked)?; // (4.52), (4.53)
     let (bz, cz, dz, ez) = sine_coefficients(&minus_mz, PeakBranch::Peaked)?; // (4.52), (4.53)
-    let tyre = SeedTyre::new(
+    let tyre = CurveReference::new(
         fz0,
         dx / fz0,
         dy / fz0,

@@ -108,7 +108,7 @@ pub struct Shape {
 /// Reference curves of the Magic Formula type (4.6)-(4.12) with the stiffness laws of [`Laws`]. The stiffness
 /// factors follow from the laws at F_zo, (4.7) and (4.11), so the slope at the origin always agrees with them.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SeedTyre {
+pub struct CurveReference {
     fz0: f64,
     mu_x0: f64,
     mu_y0: f64,
@@ -130,7 +130,7 @@ fn check(name: &'static str, value: f64, ok: bool, why: &'static str) -> Result<
     }
 }
 
-impl SeedTyre {
+impl CurveReference {
     /// Build the reference from nominal load `fz0` [N], friction `mu_x0`, `mu_y0` [-], the shapes of F_xo, F_yo,
     /// M_zo, the aligning-torque peak D_zo `d_z0` [N m] and the stiffness laws.
     #[allow(
@@ -146,7 +146,7 @@ impl SeedTyre {
         mz: Shape,
         d_z0: f64,
         laws: Laws,
-    ) -> Result<SeedTyre, ParamError> {
+    ) -> Result<CurveReference, ParamError> {
         check("F_zo", fz0, fz0 > 0.0, "must be a positive load")?;
         check("mu_xo", mu_x0, mu_x0 > 0.0, "must be positive")?;
         check("mu_yo", mu_y0, mu_y0 > 0.0, "must be positive")?;
@@ -178,7 +178,7 @@ impl SeedTyre {
         let b_x0 = laws.c_f_kappa(fz0) / (fx.c * d_x0); // (4.7) for F_x
         let b_y0 = laws.c_f_alpha(fz0) / (fy.c * d_y0); // (4.7)
         let b_z0 = -laws.trail(fz0, fz0) * laws.c_f_alpha(fz0) / (mz.c * d_z0); // (4.11), (4.13)
-        Ok(SeedTyre {
+        Ok(CurveReference {
             fz0,
             mu_x0,
             mu_y0,
@@ -209,7 +209,7 @@ impl SeedTyre {
     }
 }
 
-impl Reference for SeedTyre {
+impl Reference for CurveReference {
     fn fz0(&self) -> f64 {
         self.fz0
     }
@@ -311,7 +311,7 @@ impl Default for Table41 {
 
 impl Table41 {
     /// The reference curves and laws of section 4.2.1: (4.6)-(4.14), (4.20a), (4.20b).
-    pub fn tyre(&self) -> Result<SeedTyre, ParamError> {
+    pub fn tyre(&self) -> Result<CurveReference, ParamError> {
         let c = &self.c;
         let laws = Laws {
             p1: c[0] * c[1] * self.fz0, // (4.9)
@@ -327,7 +327,7 @@ impl Table41 {
             r_e: self.r_e,
         };
         let d_z0 = c[2] * self.a0 * self.mu_y0 * self.fz0; // (4.12), (4.8)
-        SeedTyre::new(
+        CurveReference::new(
             self.fz0,
             self.mu_x0,
             self.mu_y0,

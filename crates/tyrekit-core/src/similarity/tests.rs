@@ -2,12 +2,12 @@ use super::exercises::{exercise_4_1, exercise_4_2};
 use super::*;
 use crate::curve::sine;
 
-fn table() -> Similarity<SeedTyre> {
+fn table() -> Similarity<CurveReference> {
     let t = Table41::default();
     Similarity::new(t.tyre().unwrap(), t.moment_terms(), Options::default()).unwrap()
 }
 
-fn with(opts: Options) -> Similarity<SeedTyre> {
+fn with(opts: Options) -> Similarity<CurveReference> {
     let t = Table41::default();
     Similarity::new(t.tyre().unwrap(), t.moment_terms(), opts).unwrap()
 }
@@ -217,7 +217,7 @@ fn locked_wheel_force_opposes_the_slip_velocity() {
         )
         .unwrap()
     };
-    let misalignment = |s: &Similarity<SeedTyre>, mu_x: f64, alpha: f64| {
+    let misalignment = |s: &Similarity<CurveReference>, mu_x: f64, alpha: f64| {
         let f = s.combined(&at(3000.0, mu_x, 1.0, 0.0), -1.0, alpha);
         // slip vector (kappa, tan alpha) = (-1, tan alpha); F parallel to it means opposite to V_s (book axes)
         let (fa, sa) = (f.fy.atan2(f.fx), alpha.tan().atan2(-1.0));
