@@ -2,8 +2,8 @@
 //! and plot the results. Angles in the exercises are given in degrees; they are converted to rad here.
 
 use super::{
-    Condition, Laws, MomentTerms, Options, SeedTyre, Shape, Similarity, SlipQuantities, Table41,
-    TrailLaw,
+    Condition, CurveReference, Laws, MomentTerms, Options, Shape, Similarity, SlipQuantities,
+    Table41, TrailLaw,
 };
 use super::{LateralArgument, SigmaAbscissa};
 use crate::curve::{sine_coefficients, Curve, ParamError, PeakBranch, SineFeatures};
@@ -12,7 +12,7 @@ use crate::curve::{sine_coefficients, Curve, ParamError, PeakBranch, SineFeature
 #[derive(Debug, Clone)]
 pub struct Exercise41 {
     /// The model, n = 4 in (4.42a).
-    pub model: Similarity<SeedTyre>,
+    pub model: Similarity<CurveReference>,
     /// Part 1 condition: F_z = 4000 N, mu = 0.9 (as `mu_y`), gamma = 4 deg.
     pub part1: Condition,
     /// Part 1 longitudinal force F_x = 2000 N.
@@ -26,9 +26,9 @@ pub struct Exercise41 {
 /// Exercise 4.1 with F_zo = 3000 N, mu_o = 0.8, C_F_alpha_o = 400 N/deg, C_F_gamma_o = 50 N/deg.
 ///
 /// Figure 4.35, which holds the rest of the data (C_y, E_y and the shape of C_F_alpha(F_z)), is not in the
-/// seed text. Stand-ins from Table 4.1: C_y = 1.3, E_y = -1 and c_2 = 1.33 in (4.9), with c_1 chosen so that
-/// C_F_alpha(F_zo) = 400 N/deg (c_1 = 5.979). C_F_gamma = c_5 F_z is linear as the exercise says. The M_z
-/// parts (not asked for) keep Table 4.1.
+/// transcription of Pacejka (2012) used here. Stand-ins from Table 4.1: C_y = 1.3, E_y = -1 and c_2 = 1.33 in
+/// (4.9), with c_1 chosen so that C_F_alpha(F_zo) = 400 N/deg (c_1 = 5.979). C_F_gamma = c_5 F_z is linear as the
+/// exercise says. The M_z parts (not asked for) keep Table 4.1.
 pub fn exercise_4_1() -> Result<Exercise41, ParamError> {
     let deg = 1f64.to_radians();
     let t = Table41 {
@@ -79,7 +79,7 @@ pub struct Exercise42 {
     /// Part 1: M_zo coefficients, x = tan alpha (B < 0 as in 4.11).
     pub mz: Curve,
     /// The similarity model with these curves (abscissa tan alpha; theoretical slip with (4.30a)).
-    pub model: Similarity<SeedTyre>,
+    pub model: Similarity<CurveReference>,
     /// Part 2 loads 2000, 4000, 6000 N (mu = mu_o, gamma = 0).
     pub loads: [f64; 3],
     /// Part 3 load 6000 N.
@@ -131,7 +131,7 @@ pub fn exercise_4_2() -> Result<Exercise42, ParamError> {
     let (bx, cx, dx, ex) = sine_coefficients(&fx, PeakBranch::Peaked)?; // (4.52), (4.53)
     let (by, cy, dy, ey) = sine_coefficients(&fy, PeakBranch::Peaked)?; // (4.52), (4.53)
     let (bz, cz, dz, ez) = sine_coefficients(&minus_mz, PeakBranch::Peaked)?; // (4.52), (4.53)
-    let tyre = SeedTyre::new(
+    let tyre = CurveReference::new(
         fz0,
         dx / fz0,
         dy / fz0,

@@ -2,12 +2,12 @@ use super::exercises::{exercise_4_1, exercise_4_2};
 use super::*;
 use crate::curve::sine;
 
-fn table() -> Similarity<SeedTyre> {
+fn table() -> Similarity<CurveReference> {
     let t = Table41::default();
     Similarity::new(t.tyre().unwrap(), t.moment_terms(), Options::default()).unwrap()
 }
 
-fn with(opts: Options) -> Similarity<SeedTyre> {
+fn with(opts: Options) -> Similarity<CurveReference> {
     let t = Table41::default();
     Similarity::new(t.tyre().unwrap(), t.moment_terms(), opts).unwrap()
 }
@@ -132,7 +132,7 @@ fn camber_shifts_the_side_force_and_adds_the_residual_torque() {
 fn combined_slip_recovers_pure_slip() {
     // Section 4.2.2, extreme case (1). With the Tangent abscissa the pure-slip curves take tan alpha*, as the
     // combined model does. Camber is left out of M_z: (4.26) decays the residual torque with alpha^2 while
-    // (4.40) uses (sigma_eq^y)^2, so the two differ by design of the seed.
+    // (4.40) uses (sigma_eq^y)^2, so the two differ by design of Pacejka (2012).
     let slips = [
         SlipQuantities::Practical,
         SlipQuantities::Theoretical {
@@ -217,7 +217,7 @@ fn locked_wheel_force_opposes_the_slip_velocity() {
         )
         .unwrap()
     };
-    let misalignment = |s: &Similarity<SeedTyre>, mu_x: f64, alpha: f64| {
+    let misalignment = |s: &Similarity<CurveReference>, mu_x: f64, alpha: f64| {
         let f = s.combined(&at(3000.0, mu_x, 1.0, 0.0), -1.0, alpha);
         // slip vector (kappa, tan alpha) = (-1, tan alpha); F parallel to it means opposite to V_s (book axes)
         let (fa, sa) = (f.fy.atan2(f.fx), alpha.tan().atan2(-1.0));
