@@ -135,6 +135,7 @@ def test_exercise_4_2_part_1_coefficients_meet_the_given_data():
 
 def test_table_4_1_reference():
     s = Similarity.table_4_1()
+    assert s.kind == "curves"  # the Magic Formula curves of section 4.2, not an MF tyre
     t = Table41()
     assert (t.fz0, t.a0, t.b, t.r_e, t.cy, t.ey, t.cz, t.ez, t.cx, t.ex, t.mu_y0, t.mu_x0) == (
         3000.0,

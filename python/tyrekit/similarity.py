@@ -277,7 +277,7 @@ class Similarity:
 
     @property
     def kind(self) -> str:
-        """ "seed" (the Magic Formula curves of section 4.2 of Pacejka (2012)) or "mf" (an MF tyre)."""
+        """ "curves" (the Magic Formula curves of section 4.2 of Pacejka (2012)) or "mf" (an MF tyre)."""
         return self._core.kind
 
     @property
@@ -303,13 +303,13 @@ class Similarity:
     @property
     def stiffness_factors(self) -> Optional[Tuple[float, float, float]]:
         """(B_xo, B_yo, B_zo) of the curves of section 4.2 (4.7), (4.11) [1/rad]; None for an MF reference."""
-        factors = self._core.seed_factors()
+        factors = self._core.curve_factors()
         return None if factors is None else factors[0]
 
     @property
     def peak_factors(self) -> Optional[Tuple[float, float, float]]:
         """(D_xo, D_yo, D_zo) of the curves of section 4.2 (4.8), (4.12) [N, N, N m]; None for an MF reference."""
-        factors = self._core.seed_factors()
+        factors = self._core.curve_factors()
         return None if factors is None else factors[1]
 
     def _reference(self, quantity: str, x: npt.ArrayLike) -> Array:

@@ -214,11 +214,11 @@ impl PySimilarity {
         ))
     }
 
-    /// "seed" (the Magic Formula curves of section 4.2) or "mf" (an MF tyre).
+    /// "curves" (the Magic Formula curves of section 4.2) or "mf" (an MF tyre).
     #[getter]
     fn kind(&self) -> &'static str {
         match self.inner {
-            Model::Curves(_) => "seed",
+            Model::Curves(_) => "curves",
             Model::Mf(_) => "mf",
         }
     }
@@ -238,7 +238,7 @@ impl PySimilarity {
 
     /// ((B_xo, B_yo, B_zo), (D_xo, D_yo, D_zo)) of the curves of section 4.2 (4.7), (4.8), (4.11), (4.12); None
     /// for an MF reference.
-    fn seed_factors(&self) -> Option<(Triple, Triple)> {
+    fn curve_factors(&self) -> Option<(Triple, Triple)> {
         match &self.inner {
             Model::Curves(m) => Some((
                 m.reference().stiffness_factors(),
