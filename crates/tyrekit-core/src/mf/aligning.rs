@@ -1,8 +1,8 @@
 //! Aligning torque: the pure-slip ingredients (4.E33)-(4.E47) and the combined-slip torque (4.E71)-(4.E78).
 
-use super::evaluate::Model;
 use super::inputs::Point;
 use super::lateral::PureLateral;
+use super::model::Model;
 use super::turn_slip::Zeta;
 use super::{sgn, sgn_plus, EPS};
 use crate::curve;

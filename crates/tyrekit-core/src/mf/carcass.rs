@@ -1,7 +1,7 @@
 //! Carcass stiffnesses and relaxation lengths (docs/outputs.md#carcass, docs/outputs.md#relaxation).
 
-use super::evaluate::Model;
 use super::inputs::Point;
+use super::model::Model;
 
 /// Longitudinal and lateral carcass stiffness (C_x, C_y) [N/m] (Besselink et al. 2010 eqs. 17-18,
 /// docs/outputs.md#carcass).

@@ -1,7 +1,7 @@
 //! Contact patch length and width (docs/outputs.md#contact-patch).
 
-use super::evaluate::Model;
 use super::inputs::Point;
+use super::model::Model;
 use crate::params::Params;
 
 /// Contact patch length and width (2a, 2b) [m] (docs/outputs.md#contact-patch).

@@ -1,7 +1,7 @@
 //! Lateral force: pure side slip (4.E19)-(4.E30) and combined slip (4.E58)-(4.E67).
 
-use super::evaluate::Model;
 use super::inputs::Point;
+use super::model::Model;
 use super::turn_slip::Zeta;
 use super::variant::SlipAngleInput;
 use super::{sgn_plus, EPS};

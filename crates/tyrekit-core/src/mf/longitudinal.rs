@@ -1,7 +1,7 @@
 //! Longitudinal force: pure slip (4.E9)-(4.E18) and combined slip (4.E50)-(4.E57).
 
-use super::evaluate::Model;
 use super::inputs::Point;
+use super::model::Model;
 use super::turn_slip::Zeta;
 use super::{sgn, sgn_plus, EPS};
 use crate::curve;

@@ -4,16 +4,19 @@
 //! Inputs and outputs are ISO-W (TYDEX W-axis) at the contact point, SI units.
 
 mod aligning;
+mod batch;
 mod carcass;
 mod contact_patch;
-mod evaluate;
+mod error;
 mod inputs;
 mod lanes;
 mod lateral;
 mod longitudinal;
+mod model;
 mod outputs;
 mod overturning;
 pub mod ply_conicity;
+mod point;
 mod rolling;
 mod rolling_radius;
 #[cfg(test)]
@@ -50,11 +53,12 @@ pub(crate) fn sgn_plus(x: f64) -> f64 {
     }
 }
 
-pub use evaluate::{
-    evaluate, evaluate_batch, evaluate_batch_parallel, evaluate_columns, evaluate_variants,
-    BatchInput, EvalError, InvalidParameter, Model,
-};
+pub use batch::{evaluate_batch, evaluate_batch_parallel, evaluate_columns, evaluate_variants};
+pub use error::{EvalError, InvalidParameter};
+pub use inputs::BatchInput;
+pub use model::Model;
 pub use outputs::{Outputs, UnknownOutput};
+pub use point::evaluate;
 pub use variant::{CamberInput, Formulation, Options, PlyConicity, SlipAngleInput, Variant};
 
 /// One operating point, ISO-W contact-point axes, SI units.

@@ -1,7 +1,7 @@
 //! Overturning couple M_x (4.E69).
 
-use super::evaluate::Model;
 use super::inputs::Point;
+use super::model::Model;
 
 /// M_x (4.E69) [N m] from the combined side force `fy` [N].
 ///

@@ -6,9 +6,10 @@
 //! Pacejka (2012) leaves out (4.112)-(4.114); the relations used here are those reconstructed in
 //! docs/errata.md#ply-conicity (D1-D3) from (4.107)-(4.111) and (4.115)-(4.116).
 
-use super::evaluate::Model;
 use super::inputs::prepare;
 use super::lateral;
+pub use super::model::Equivalent;
+use super::model::{Effective, Model};
 use super::turn_slip::Zeta;
 use super::variant::PlyConicity;
 use super::{sgn_plus, Input, EPS};
@@ -34,15 +35,6 @@ pub struct Offsets {
     pub delta_alpha0: f64,
     /// Residual torque at zero side force M_zr0 = D_r0 (4.117) [N m].
     pub mzr0: f64,
-}
-
-/// The equivalent ply-steer slip angle and conicity camber.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Equivalent {
-    /// alpha_ply of (4.107), (4.108) [rad].
-    pub alpha_ply: f64,
-    /// gamma_con of (4.110), (4.111), for the tyre on the side it was measured on [rad].
-    pub gamma_con: f64,
 }
 
 impl Stiffnesses {
@@ -153,14 +145,6 @@ impl Model {
         (q.PHY1, q.PHY2, q.PVY1, q.PVY2, q.QDZ6, q.QDZ7) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
         model
     }
-}
-
-/// The effective-input state of a model: the equivalents, and the vertical-shift parameters (4.120) restores.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Effective {
-    pub eq: Equivalent,
-    pub pvy1: f64,
-    pub pvy2: f64,
 }
 
 /// One wheel of a vehicle for [`straight_ahead`].

@@ -1,7 +1,7 @@
 //! Rolling resistance moment M_y (4.E70).
 
-use super::evaluate::Model;
 use super::inputs::Point;
+use super::model::Model;
 use std::f64::consts::FRAC_PI_2;
 
 /// M_y (4.E70) [N m] from the combined longitudinal force `fx` [N]; negative for forward rolling in ISO-W.

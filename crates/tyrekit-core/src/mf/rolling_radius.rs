@@ -1,7 +1,7 @@
 //! Wheel spin rate, free-spinning radius and effective rolling radius (docs/outputs.md#rolling-radius).
 
-use super::evaluate::Model;
 use super::inputs::Point;
+use super::model::Model;
 use super::sgn;
 
 /// Tolerance of the effective-rolling-radius iteration [m] (docs/outputs.md#rolling-radius).

@@ -4,9 +4,9 @@
 //! the factors that depend on the spin alone before the forces, and [`spin_moment`] the two (zeta_7, zeta_8)
 //! that need the side force's mu_y and G_y_kappa.
 
-use super::evaluate::Model;
 use super::inputs::Point;
 use super::lateral;
+use super::model::Model;
 use super::{sgn, sgn_plus, EPS};
 use crate::curve;
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2};

@@ -1,18 +1,12 @@
 //! The vertical load model (4.E68) of MF 6.1: the stiffness constants, and the deflection, loaded radius and
 //! vertical stiffness at a load (docs/outputs.md#vertical-61).
 
-use super::evaluate::Model;
 use super::inputs::Point;
+use super::model::Model;
 use super::rolling_radius::free_radius;
-use crate::params::Params;
 
 /// Deflection reported at zero load, so that the secant stiffness is 0 (docs/inputs-and-limits.md#zero-load) [m].
 pub(super) const RHO_AT_ZERO_LOAD: f64 = 1e-6;
-
-/// q_Fz1 = sqrt((C_z0 R_o / F_zo)^2 - 4 q_Fz2), so that dF_z/drho = C_z0 at F_zo (docs/outputs.md#vertical-61).
-pub(crate) fn stiffness_coefficient(p: &Params) -> f64 {
-    ((p.VERTICAL_STIFFNESS * p.UNLOADED_RADIUS / p.FNOMIN).powi(2) - 4.0 * p.Q_FZ2).sqrt()
-}
 
 /// Vertical stiffness at nominal load corrected for pressure, C_z = VERTICAL_STIFFNESS (1 + PFZ1 dp_i) [N/m].
 pub(crate) fn pressure_stiffness(m: &Model, pt: &Point) -> f64 {

@@ -1,8 +1,8 @@
 //! The MF 6.2 vertical model: the load as a function of the loaded radius, with camber deflection, and the
 //! loaded radius at a load (docs/outputs.md#vertical-62).
 
-use super::evaluate::Model;
 use super::inputs::Point;
+use super::model::Model;
 use super::rolling_radius::free_radius;
 use super::vertical::RHO_AT_ZERO_LOAD;
 

@@ -10,7 +10,7 @@ use super::simd::quads::math as quads_math;
 use super::simd::{bundle, pairs};
 use super::simd::{Lanes, Mask};
 use crate::mf::contact_patch::length_coefficients_52;
-use crate::mf::evaluate::Model;
+use crate::mf::model::Model;
 use crate::mf::turn_slip::{EPS_R, MZ_PHI_INF_FLOOR};
 use crate::mf::variant::{CamberInput, SlipAngleInput};
 use crate::mf::vertical::RHO_AT_ZERO_LOAD;

@@ -3,8 +3,9 @@
 
 use super::equations::{self, Inputs, Zeta};
 use super::simd::{Lanes, Mask};
-use crate::mf::evaluate::{Model, Needs};
 use crate::mf::lanes::{Job, Store};
+use crate::mf::model::Model;
+use crate::mf::point::Needs;
 use crate::mf::{OutputLanes, Outputs, N_OUTPUTS};
 use crate::simd::W;
 

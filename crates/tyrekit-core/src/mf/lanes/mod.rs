@@ -12,7 +12,9 @@
 #[cfg(test)]
 mod tests;
 
-use super::evaluate::{BatchInput, Model, Needs};
+use super::inputs::BatchInput;
+use super::model::Model;
+use super::point::Needs;
 use super::{Outputs, N_OUTPUTS};
 use crate::simd::W;
 

@@ -2,7 +2,7 @@
 //! negative and huge loads, standstill, backward and low speeds, huge slips and points that are no operating
 //! points, for every option set (turn slip included), on the property files of the reference tests and real ones.
 
-use super::super::evaluate::Needs;
+use super::super::point::Needs;
 use super::super::tests::every_combination;
 use super::super::variant::{Formulation, SlipAngleInput};
 use super::super::{BatchInput, Input, Model, Options, Outputs, N_OUTPUTS, OUTPUT_NAMES};
