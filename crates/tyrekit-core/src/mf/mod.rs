@@ -13,6 +13,7 @@ mod lanes;
 mod lateral;
 mod longitudinal;
 mod model;
+pub mod options;
 mod outputs;
 mod overturning;
 pub mod ply_conicity;
@@ -57,6 +58,7 @@ pub use batch::{evaluate_batch, evaluate_batch_parallel, evaluate_columns, evalu
 pub use error::{EvalError, InvalidParameter};
 pub use inputs::BatchInput;
 pub use model::Model;
+pub use options::{Choice, Choices, OptionError};
 pub use outputs::{Outputs, UnknownOutput};
 pub use point::evaluate;
 pub use variant::{CamberInput, Formulation, Options, PlyConicity, SlipAngleInput, Variant};
