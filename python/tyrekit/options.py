@@ -3,8 +3,9 @@
 :class:`Options` mirrors ``tyrekit_core::mf::Options`` (crates/tyrekit-core/src/mf/variant.rs) field for field,
 plus ``threads``, which says how the binding splits a batch and never changes an answer. The binding
 (crates/tyrekit-py/src/lib.rs, ``parse_options``) turns it into the core's options; its valid values are the
-binding's (:data:`VARIANTS`, :data:`SLIP_ANGLE_INPUTS`, ...). The text of each field, in its ``metadata``, is
-both the documentation below and the help of the command line's flags (:mod:`tyrekit.cli.options`).
+core's names (crates/tyrekit-core/src/mf/options.rs: :data:`VARIANTS`, :data:`SLIP_ANGLE_INPUTS`, ...). The text
+of each field, in its ``metadata``, is both the documentation below and the help of the command line's flags
+(:mod:`tyrekit.cli.options`).
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ CAMBER_INPUTS: Tuple[str, ...] = _core.CAMBER_INPUTS
 FORMULATIONS: Tuple[str, ...] = _core.FORMULATIONS
 """Values of :attr:`Options.formulation` (besides None, the file's own)."""
 PLY_CONICITY: Tuple[str, ...] = _core.PLY_CONICITY
-"""Values of :attr:`Options.ply_conicity` (besides None, the offsets as fitted)."""
+"""Values of :attr:`Options.ply_conicity` (besides None, which is 'as-fitted')."""
 
 
 def _about(text: str, choices: Tuple[str, ...] = ()) -> Dict[str, Any]:
@@ -81,10 +82,10 @@ class Options:
     ply_conicity: Optional[str] = field(
         default=None,
         metadata=_about(
-            "None (the straight-running offsets as fitted), 'effective' (ply-steer and conicity as the effective "
-            "slip angle and camber of (4.118)-(4.121), worked out at nominal conditions) or 'effective-mirrored' "
-            "(the same for the tyre mounted on the other side of the car than it was measured on: gamma_con "
-            "changes sign; see tyrekit.mirrored_on)",
+            "None or 'as-fitted' (the straight-running offsets as fitted), 'effective' (ply-steer and conicity as "
+            "the effective slip angle and camber of (4.118)-(4.121), worked out at nominal conditions) or "
+            "'effective-mirrored' (the same for the tyre mounted on the other side of the car than it was measured "
+            "on: gamma_con changes sign; see tyrekit.mirrored_on)",
             PLY_CONICITY,
         ),
     )

@@ -15,8 +15,9 @@ use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex, PoisonError};
 use tyrekit_core::mf::ply_conicity::{straight_ahead, Corner, StraightRunning};
 use tyrekit_core::mf::{
-    evaluate_columns, evaluate_variants, BatchInput, CamberInput, EvalError, Formulation, Input,
-    Model, Options, Outputs, PlyConicity, SlipAngleInput, N_OUTPUTS, OUTPUT_NAMES, OUTPUT_UNITS,
+    evaluate_columns, evaluate_variants, BatchInput, CamberInput, Choice, Choices, EvalError,
+    Formulation, Input, Model, OptionError, Options, Outputs, PlyConicity, SlipAngleInput, Variant,
+    N_OUTPUTS, OUTPUT_NAMES, OUTPUT_UNITS,
 };
 use tyrekit_core::params::PARAMS;
 use tyrekit_core::tir::{parse_tir, parse_tir_bytes, write_tir, TirError as CoreTirError};
@@ -38,18 +39,6 @@ pyo3::create_exception!(
 /// Fewest points per thread when `evaluate` chooses the number of threads (a thread costs some 20 us to start,
 /// a point about 1 us).
 const POINTS_PER_THREAD: usize = 2_000;
-
-/// Accepted values of the `variant` option.
-const VARIANTS: &[&str] = &["mf-tyre", "book"];
-/// Accepted values of the `slip_angle` option.
-const SLIP_ANGLE_INPUTS: &[&str] = &["angle", "tangent"];
-/// Accepted values of the `camber` option.
-const CAMBER_INPUTS: &[&str] = &["angle", "sine"];
-/// Accepted values of the `formulation` option (default: the property file's own).
-const FORMULATIONS: &[&str] = &["mf61", "mf62", "mf52"];
-/// Accepted values of the `ply_conicity` option (default: the offsets as fitted): the effective inputs of
-/// (4.118)-(4.121), for the tyre on the side it was measured on or mirrored to the other side.
-const PLY_CONICITY: &[&str] = &["effective", "effective-mirrored"];
 
 /// The Python exception for a core reader error, with `file`, `line`, `key` set.
 fn tir_error(py: Python<'_>, e: &CoreTirError) -> PyErr {
@@ -88,12 +77,6 @@ fn io_error(path: &Path, e: &std::io::Error) -> PyErr {
     }
 }
 
-/// Message naming the option, the bad value and the valid ones.
-fn bad_option(option: &str, value: &str, valid: &[&str]) -> String {
-    let valid: Vec<String> = valid.iter().map(|s| format!("{s:?}")).collect();
-    format!("{option}={value:?} is not one of {}", valid.join(", "))
-}
-
 /// The fields of a `tyrekit.Options` (python/tyrekit/options.py), read by attribute name.
 #[derive(FromPyObject)]
 pub(crate) struct OptionFields {
@@ -107,45 +90,33 @@ pub(crate) struct OptionFields {
     threads: Option<usize>,
 }
 
-/// The one mapping from a `tyrekit.Options` to core [`Options`]. `slip_angle` and `camber` default to the
-/// variant's own forms (angle/angle for mf-tyre, tangent/sine for book), `formulation` to `file_formulation`
-/// (the property file's own). Err is the ValueError message, naming the field, the value and the valid ones.
-fn parse_options(fields: &OptionFields, file_formulation: Formulation) -> Result<Options, String> {
-    let mut opts = match fields.variant.as_str() {
-        "mf-tyre" => Options::default(),
-        "book" => Options::book(),
-        other => return Err(bad_option("variant", other, VARIANTS)),
+/// The one mapping from a `tyrekit.Options` to core [`Options`]: each name parsed by the core, the choices left
+/// None resolved by [`Options::resolve`] (`formulation` from `file_formulation`, the property file's own). Err
+/// names the field, the value and the valid names.
+fn parse_options(
+    fields: &OptionFields,
+    file_formulation: Formulation,
+) -> Result<Options, OptionError> {
+    let choices = Choices {
+        variant: Variant::parse(&fields.variant)?,
+        slip_angle: choice(fields.slip_angle.as_deref())?,
+        camber: choice(fields.camber.as_deref())?,
+        limits: fields.limits,
+        turn_slip: fields.turn_slip,
+        formulation: choice(fields.formulation.as_deref())?,
+        ply_conicity: choice(fields.ply_conicity.as_deref())?,
     };
-    if let Some(s) = &fields.slip_angle {
-        opts.slip_angle = match s.as_str() {
-            "angle" => SlipAngleInput::Angle,
-            "tangent" => SlipAngleInput::Tangent,
-            other => return Err(bad_option("slip_angle", other, SLIP_ANGLE_INPUTS)),
-        };
-    }
-    if let Some(c) = &fields.camber {
-        opts.camber = match c.as_str() {
-            "angle" => CamberInput::Angle,
-            "sine" => CamberInput::Sine,
-            other => return Err(bad_option("camber", other, CAMBER_INPUTS)),
-        };
-    }
-    opts.formulation = match fields.formulation.as_deref() {
-        None => file_formulation,
-        Some("mf61") => Formulation::Mf61,
-        Some("mf62") => Formulation::Mf62,
-        Some("mf52") => Formulation::Mf52,
-        Some(other) => return Err(bad_option("formulation", other, FORMULATIONS)),
-    };
-    opts.ply_conicity = match fields.ply_conicity.as_deref() {
-        None => PlyConicity::AsFitted,
-        Some("effective") => PlyConicity::Effective,
-        Some("effective-mirrored") => PlyConicity::EffectiveMirrored,
-        Some(other) => return Err(bad_option("ply_conicity", other, PLY_CONICITY)),
-    };
-    opts.limits = fields.limits;
-    opts.turn_slip = fields.turn_slip;
-    Ok(opts)
+    Ok(Options::resolve(&choices, file_formulation))
+}
+
+/// The choice named `name`, or None for None.
+fn choice<C: Choice>(name: Option<&str>) -> Result<Option<C>, OptionError> {
+    name.map(C::parse).transpose()
+}
+
+/// The Python exception for an option's name not among its valid ones.
+fn option_error(e: &OptionError) -> PyErr {
+    PyValueError::new_err(e.to_string())
 }
 
 /// [`Model::new`] for `tyre` with `opts`, errors as Python exceptions.
@@ -155,7 +126,7 @@ pub(crate) fn model_of(tyre: &Tyre, opts: Options) -> PyResult<Model> {
 
 /// [`parse_options`] for `tyre` (its own formulation by default), errors as Python exceptions.
 pub(crate) fn options_for(tyre: &Tyre, fields: &OptionFields) -> PyResult<Options> {
-    parse_options(fields, Formulation::of(tyre.format)).map_err(PyValueError::new_err)
+    parse_options(fields, Formulation::of(tyre.format)).map_err(|e| option_error(&e))
 }
 
 /// The options of the straight-running figures and the tyre pull: MF-Tyre forms without limit checks, the
@@ -693,7 +664,7 @@ impl PyTyre {
 fn check_options(options: OptionFields) -> PyResult<()> {
     parse_options(&options, Formulation::default())
         .map(|_| ())
-        .map_err(PyValueError::new_err)
+        .map_err(|e| option_error(&e))
 }
 
 /// The straight-running figures of section 4.3.4 as a dict (see `Model::straight_running`).
@@ -748,7 +719,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyTyre>()?;
     m.add_function(wrap_pyfunction!(check_options, m)?)?;
     m.add_function(wrap_pyfunction!(tyre_pull, m)?)?;
-    m.add("PLY_CONICITY", PyTuple::new(py, PLY_CONICITY)?)?;
     m.add("TirError", py.get_type::<TirError>())?;
     m.add("OUTPUT_NAMES", PyTuple::new(py, OUTPUT_NAMES)?)?;
     m.add("OUTPUT_UNITS", PyTuple::new(py, OUTPUT_UNITS)?)?;
@@ -757,10 +727,14 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         .map(|i| OUTPUT_NAMES[i])
         .collect::<Vec<_>>();
     m.add("FORCES", PyTuple::new(py, forces)?)?;
-    m.add("VARIANTS", PyTuple::new(py, VARIANTS)?)?;
-    m.add("SLIP_ANGLE_INPUTS", PyTuple::new(py, SLIP_ANGLE_INPUTS)?)?;
-    m.add("CAMBER_INPUTS", PyTuple::new(py, CAMBER_INPUTS)?)?;
-    m.add("FORMULATIONS", PyTuple::new(py, FORMULATIONS)?)?;
+    m.add("VARIANTS", PyTuple::new(py, Variant::NAMES)?)?;
+    m.add(
+        "SLIP_ANGLE_INPUTS",
+        PyTuple::new(py, SlipAngleInput::NAMES)?,
+    )?;
+    m.add("CAMBER_INPUTS", PyTuple::new(py, CamberInput::NAMES)?)?;
+    m.add("FORMULATIONS", PyTuple::new(py, Formulation::NAMES)?)?;
+    m.add("PLY_CONICITY", PyTuple::new(py, PlyConicity::NAMES)?)?;
     let rows = PARAMS
         .iter()
         .map(|r| {
@@ -832,7 +806,7 @@ mod tests {
                 .ok()
                 .map(|o| (o.variant, o.slip_angle, o.camber, o.limits)),
             Some((
-                tyrekit_core::mf::Variant::MfTyre,
+                Variant::MfTyre,
                 SlipAngleInput::Tangent,
                 CamberInput::Sine,
                 false

@@ -8,6 +8,7 @@ use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use tyrekit_core::curve::ParamError;
+use tyrekit_core::mf::OptionError;
 
 /// The Python exception for a core parameter error.
 pub(crate) fn param_error(e: &ParamError) -> PyErr {
@@ -15,8 +16,8 @@ pub(crate) fn param_error(e: &ParamError) -> PyErr {
 }
 
 /// The Python exception for an option string not among `valid`.
-pub(crate) fn bad(option: &str, value: &str, valid: &[&str]) -> PyErr {
-    PyValueError::new_err(crate::bad_option(option, value, valid))
+pub(crate) fn bad(option: &'static str, value: &str, valid: &'static [&'static str]) -> PyErr {
+    crate::option_error(&OptionError::new(option, value, valid))
 }
 
 pub(crate) type In<'py> = PyReadonlyArray1<'py, f64>;
