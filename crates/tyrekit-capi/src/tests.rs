@@ -181,6 +181,136 @@ fn options_choose_the_cores_options() {
 }
 
 #[test]
+fn each_tk_constant_is_the_cores_choice_at_its_position() {
+    use tyrekit_core::mf::{
+        CamberInput, Choice, Formulation, PlyConicity, SlipAngleInput, Variant,
+    };
+    let tyre = parse(MF52).unwrap();
+    let chosen = |o: TkOptions| unsafe {
+        assert_eq!(
+            tk_tyre_set_options(tyre, &o, std::ptr::null_mut(), 0),
+            TK_OK
+        );
+        *(*tyre).model().options()
+    };
+    let book = TkOptions {
+        variant: TK_VARIANT_BOOK,
+        ..tk_options_default()
+    };
+    for (code, variant) in [
+        (TK_VARIANT_MF_TYRE, Variant::MfTyre),
+        (TK_VARIANT_BOOK, Variant::Book),
+    ] {
+        assert_eq!(code as usize, variant.position());
+        let variant_of = |code| {
+            chosen(TkOptions {
+                variant: code,
+                ..book
+            })
+            .variant
+        };
+        assert_eq!(variant_of(code), variant);
+    }
+    for (code, form) in [
+        (TK_SLIP_ANGLE_ANGLE, SlipAngleInput::Angle),
+        (TK_SLIP_ANGLE_TANGENT, SlipAngleInput::Tangent), // (4.E3)
+    ] {
+        assert_eq!(code as usize, 1 + form.position());
+        let form_of = |code| {
+            chosen(TkOptions {
+                slip_angle: code,
+                ..book
+            })
+            .slip_angle
+        };
+        assert_eq!(form_of(code), form);
+    }
+    for (code, form) in [
+        (TK_CAMBER_ANGLE, CamberInput::Angle),
+        (TK_CAMBER_SINE, CamberInput::Sine), // (4.E4)
+    ] {
+        assert_eq!(code as usize, 1 + form.position());
+        assert_eq!(
+            chosen(TkOptions {
+                camber: code,
+                ..book
+            })
+            .camber,
+            form
+        );
+    }
+    for (code, formulation) in [
+        (TK_FORMULATION_MF61, Formulation::Mf61),
+        (TK_FORMULATION_MF62, Formulation::Mf62),
+        (TK_FORMULATION_MF52, Formulation::Mf52),
+    ] {
+        assert_eq!(code as usize, 1 + formulation.position());
+        let formulation_of = |code| {
+            chosen(TkOptions {
+                formulation: code,
+                ..book
+            })
+            .formulation
+        };
+        assert_eq!(formulation_of(code), formulation);
+    }
+    for (code, ply_conicity) in [
+        (TK_PLY_CONICITY_FITTED, PlyConicity::AsFitted),
+        (TK_PLY_CONICITY_EFFECTIVE, PlyConicity::Effective), // (4.118)-(4.121)
+        (
+            TK_PLY_CONICITY_EFFECTIVE_MIRRORED,
+            PlyConicity::EffectiveMirrored,
+        ),
+    ] {
+        assert_eq!(code as usize, ply_conicity.position());
+        let ply_of = |code| {
+            chosen(TkOptions {
+                ply_conicity: code,
+                ..book
+            })
+            .ply_conicity
+        };
+        assert_eq!(ply_of(code), ply_conicity);
+    }
+    let open = chosen(book);
+    assert_eq!(
+        (open.slip_angle, open.camber, open.formulation),
+        (
+            SlipAngleInput::Tangent,
+            CamberInput::Sine,
+            Formulation::Mf52
+        ),
+        "0 leaves the choice to the variant and the file"
+    );
+    let mut err = [0 as c_char; 256];
+    let past_the_end = [
+        TkOptions {
+            variant: Variant::ALL.len() as c_int,
+            ..book
+        },
+        TkOptions {
+            slip_angle: 1 + SlipAngleInput::ALL.len() as c_int,
+            ..book
+        },
+        TkOptions { camber: -1, ..book },
+        TkOptions {
+            formulation: 1 + Formulation::ALL.len() as c_int,
+            ..book
+        },
+        TkOptions {
+            ply_conicity: PlyConicity::ALL.len() as c_int,
+            ..book
+        },
+    ];
+    for o in past_the_end {
+        let code = unsafe { tk_tyre_set_options(tyre, &o, err.as_mut_ptr(), err.len()) };
+        assert_eq!(code, TK_ERR_ARGUMENT, "{o:?}");
+        assert!(message(&err).ends_with("is not one of its TK_ constants"));
+    }
+    unsafe { tk_tyre_free(tyre) };
+}
+
+#[test]
 fn the_files_formulation_is_the_default() {
     let tyre = parse(MF52).unwrap();
     let cols = points();

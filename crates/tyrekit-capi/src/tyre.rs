@@ -3,16 +3,13 @@
 
 use crate::boundary::Error;
 use crate::{
-    TK_CAMBER_ANGLE, TK_CAMBER_SINE, TK_CAMBER_VARIANT, TK_ERR_ARGUMENT, TK_ERR_FILE,
-    TK_ERR_PARAMETER, TK_FORMULATION_FILE, TK_FORMULATION_MF52, TK_FORMULATION_MF61,
-    TK_FORMULATION_MF62, TK_PLY_CONICITY_EFFECTIVE, TK_PLY_CONICITY_EFFECTIVE_MIRRORED,
-    TK_PLY_CONICITY_FITTED, TK_SLIP_ANGLE_ANGLE, TK_SLIP_ANGLE_TANGENT, TK_SLIP_ANGLE_VARIANT,
-    TK_VARIANT_BOOK, TK_VARIANT_MF_TYRE,
+    TK_CAMBER_VARIANT, TK_ERR_ARGUMENT, TK_ERR_FILE, TK_ERR_PARAMETER, TK_FORMULATION_FILE,
+    TK_PLY_CONICITY_FITTED, TK_SLIP_ANGLE_VARIANT, TK_VARIANT_MF_TYRE,
 };
 use std::ffi::c_int;
 use std::path::Path;
 use tyrekit_core::mf::{
-    evaluate_batch, BatchInput, CamberInput, Formulation, Model, Options, SlipAngleInput, N_OUTPUTS,
+    evaluate_batch, BatchInput, Choice, Choices, Formulation, Model, Options, N_OUTPUTS,
 };
 use tyrekit_core::params::Params;
 use tyrekit_core::tir::{parse_tir, read_tir};
@@ -77,46 +74,42 @@ fn bad_option(name: &str, value: c_int) -> Error {
     )
 }
 
+/// The choice of C code `code`, the core's position of the choice from `first` on.
+fn coded<C: Choice>(code: c_int, first: usize) -> Result<C, Error> {
+    usize::try_from(code)
+        .ok()
+        .and_then(|c| c.checked_sub(first))
+        .and_then(C::at)
+        .ok_or_else(|| bad_option(C::FIELD, code))
+}
+
+/// The choice of a field whose code is the core's position (`TK_VARIANT_*`, `TK_PLY_CONICITY_*`).
+fn chosen<C: Choice>(code: c_int) -> Result<C, Error> {
+    coded(code, 0)
+}
+
+/// The choice of a field whose code 0 leaves it to [`Options::resolve`] (`TK_SLIP_ANGLE_VARIANT`,
+/// `TK_CAMBER_VARIANT`, `TK_FORMULATION_FILE`), the others 1 + the core's position.
+fn optional<C: Choice>(code: c_int) -> Result<Option<C>, Error> {
+    match code {
+        0 => Ok(None),
+        _ => coded(code, 1).map(Some),
+    }
+}
+
 /// The model of `params` with `options` for a file of `format`.
 fn build(params: &Params, format: FileFormat, options: &TkOptions) -> Result<Model, Error> {
-    let mut opts = match options.variant {
-        TK_VARIANT_MF_TYRE => Options::default(),
-        TK_VARIANT_BOOK => Options::book(),
-        other => return Err(bad_option("variant", other)),
+    let choices = Choices {
+        variant: chosen(options.variant)?,
+        slip_angle: optional(options.slip_angle)?,
+        camber: optional(options.camber)?,
+        limits: options.limits,
+        turn_slip: options.turn_slip,
+        formulation: optional(options.formulation)?,
+        ply_conicity: Some(chosen(options.ply_conicity)?),
     };
-    opts.slip_angle = match options.slip_angle {
-        TK_SLIP_ANGLE_VARIANT => opts.slip_angle,
-        TK_SLIP_ANGLE_ANGLE => SlipAngleInput::Angle,
-        TK_SLIP_ANGLE_TANGENT => SlipAngleInput::Tangent,
-        other => return Err(bad_option("slip_angle", other)),
-    };
-    opts.camber = match options.camber {
-        TK_CAMBER_VARIANT => opts.camber,
-        TK_CAMBER_ANGLE => CamberInput::Angle,
-        TK_CAMBER_SINE => CamberInput::Sine,
-        other => return Err(bad_option("camber", other)),
-    };
-    opts.formulation = match options.formulation {
-        TK_FORMULATION_FILE => Formulation::of(format),
-        TK_FORMULATION_MF61 => Formulation::Mf61,
-        TK_FORMULATION_MF62 => Formulation::Mf62,
-        TK_FORMULATION_MF52 => Formulation::Mf52,
-        other => return Err(bad_option("formulation", other)),
-    };
-    opts.limits = options.limits;
-    opts.turn_slip = options.turn_slip;
-    let mirrored = match options.ply_conicity {
-        TK_PLY_CONICITY_FITTED => None,
-        TK_PLY_CONICITY_EFFECTIVE => Some(false),
-        TK_PLY_CONICITY_EFFECTIVE_MIRRORED => Some(true),
-        other => return Err(bad_option("ply_conicity", other)),
-    };
-    let model = Model::new(params.clone(), opts)
-        .map_err(|e| Error::new(TK_ERR_PARAMETER, e.to_string()))?;
-    Ok(match mirrored {
-        None => model,
-        Some(mirrored) => model.with_effective_ply_conicity(mirrored),
-    })
+    let opts = Options::resolve(&choices, Formulation::of(format));
+    Model::new(params.clone(), opts).map_err(|e| Error::new(TK_ERR_PARAMETER, e.to_string()))
 }
 
 impl TkTyre {
