@@ -403,6 +403,42 @@ mod tests {
     }
 
     #[test]
+    fn the_integer_options_list_the_codes_of_the_cores_choices() {
+        use tyrekit_core::mf::{
+            CamberInput, Choice, Formulation, PlyConicity, SlipAngleInput, Variant,
+        };
+        // (field, code of the first choice, names): the codes below the first leave the choice open.
+        let cores: [(&str, usize, &[&str]); 5] = [
+            (Variant::FIELD, 0, Variant::NAMES),
+            (SlipAngleInput::FIELD, 1, SlipAngleInput::NAMES),
+            (CamberInput::FIELD, 1, CamberInput::NAMES),
+            (Formulation::FIELD, 1, Formulation::NAMES),
+            (PlyConicity::FIELD, 0, PlyConicity::NAMES),
+        ];
+        for (option, (field, first, names)) in INTEGER_OPTIONS.iter().zip(cores) {
+            assert_eq!(option.name, field);
+            let text = option.description;
+            let codes = first + names.len();
+            for code in 0..codes {
+                let at = if code == 0 {
+                    ": 0 "
+                } else {
+                    &format!(", {code} ")
+                };
+                assert!(text.contains(at), "{text:?} lists {code}");
+            }
+            assert!(
+                !text.contains(&format!(", {codes} ")),
+                "{text:?} ends at {codes}"
+            );
+        }
+        let variant = INTEGER_OPTIONS[0].description;
+        for (code, name) in Variant::NAMES.iter().enumerate() {
+            assert!(variant.contains(&format!("{code} {name} ")), "{variant:?}");
+        }
+    }
+
+    #[test]
     fn the_description_has_a_line_per_variable_in_columns() {
         let text = description();
         let lines: Vec<&str> = text.lines().collect();
