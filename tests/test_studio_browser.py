@@ -215,3 +215,26 @@ def test_10_a_click_in_the_time_view_leaves_a_block_out_and_another_takes_it_bac
     playwright.expect(chosen).to_have_count(before + 1)
     canvas.click(position={"x": 400, "y": 60})
     playwright.expect(chosen).to_have_count(before)
+
+
+def test_11_a_second_tab_keeps_its_own_session(page: Any, studio: Tuple[str, Path]) -> None:
+    url, _ = studio
+    tab_of(page, "Explore")
+    title = page.get_by_text(re.compile(r" edit\(s\)$")).first
+    title.wait_for()
+    first = title.inner_text()
+    other = page.context.browser.new_page(viewport={"width": 1400, "height": 1000})
+    try:
+        other.goto(url)
+        other.get_by_text("Channels refused", exact=True).wait_for()
+        tab_of(other, "Explore")
+        # the other tab has the example tyre, not the first tab's fitted and edited one
+        other.get_by_text(re.compile(r"^example \(MagicFormula61_Parameters.tir\).* 0 edit\(s\)$")).wait_for()
+        other.get_by_label("parameter").fill("PDY1")
+        other.get_by_label("parameter").press("Enter")
+        other.get_by_label("value", exact=True).fill("3.0")
+        other.get_by_role("button", name="Set", exact=True).click()
+        other.get_by_text(re.compile(r" 1 edit\(s\)$")).wait_for()
+    finally:
+        other.close()
+    assert page.get_by_text(re.compile(r" edit\(s\)$")).first.inner_text() == first
