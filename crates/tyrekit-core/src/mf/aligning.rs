@@ -3,7 +3,7 @@
 use super::inputs::Point;
 use super::lateral::PureLateral;
 use super::model::Model;
-use super::turn_slip::Zeta;
+use super::zeta::Zeta;
 use super::{sgn, sgn_plus, EPS};
 use crate::curve;
 use std::f64::consts::FRAC_2_PI;

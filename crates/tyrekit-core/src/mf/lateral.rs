@@ -2,8 +2,8 @@
 
 use super::inputs::Point;
 use super::model::Model;
-use super::turn_slip::Zeta;
 use super::variant::SlipAngleInput;
+use super::zeta::Zeta;
 use super::{sgn_plus, EPS};
 use crate::curve;
 

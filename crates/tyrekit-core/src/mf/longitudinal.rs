@@ -2,7 +2,7 @@
 
 use super::inputs::Point;
 use super::model::Model;
-use super::turn_slip::Zeta;
+use super::zeta::Zeta;
 use super::{sgn, sgn_plus, EPS};
 use crate::curve;
 

@@ -26,6 +26,7 @@ mod turn_slip;
 pub mod variant;
 mod vertical;
 mod vertical_62;
+mod zeta;
 
 /// The small quantity epsilon of the denominators of Pacejka (2012) (4.E6a, 4.E16, 4.E26, 4.E27, 4.E39); MF-Tyre
 /// uses 1e-6 for all of them (docs/inputs-and-limits.md#epsilon).

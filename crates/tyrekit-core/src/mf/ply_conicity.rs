@@ -10,8 +10,8 @@ use super::inputs::prepare;
 use super::lateral;
 pub use super::model::Equivalent;
 use super::model::{Effective, Model};
-use super::turn_slip::Zeta;
 use super::variant::PlyConicity;
+use super::zeta::Zeta;
 use super::{sgn_plus, Input, EPS};
 
 /// The four near-origin stiffnesses of (4.107)-(4.111), signed as the model's (ISO-W for ISO files).

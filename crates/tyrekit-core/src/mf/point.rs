@@ -6,8 +6,8 @@ use super::inputs::{is_operating_point, prepare, Point};
 use super::lateral::PureLateral;
 use super::longitudinal::PureLongitudinal;
 use super::model::Model;
-use super::turn_slip::Zeta;
 use super::variant::Options;
+use super::zeta::Zeta;
 use super::{
     carcass, contact_patch, lateral, longitudinal, overturning, rolling, rolling_radius, turn_slip,
     vertical, vertical_62, Input, Output, Outputs,

@@ -3,7 +3,7 @@
 //! (The MFeval reference outputs are checked by the Python test suite, tests/test_reference_mfeval.py.)
 
 use super::inputs::prepare;
-use super::turn_slip::Zeta;
+use super::zeta::Zeta;
 use super::*;
 use crate::params::Params;
 use crate::test_rng::Rng;

@@ -305,7 +305,7 @@ pub(super) fn rolling_radius(
     (w, re)
 }
 
-/// `turn_slip::Zeta` over lanes: the factors zeta_0 ... zeta_8 with the spin quantities they are built from.
+/// `zeta::Zeta` over lanes: the factors zeta_0 ... zeta_8 with the spin quantities they are built from.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Zeta {
     pub z0: Lanes,
