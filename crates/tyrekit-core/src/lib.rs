@@ -12,10 +12,12 @@ pub mod curve;
 pub mod mf;
 pub mod overturning;
 pub mod params;
+mod sign;
 pub mod simd;
 pub mod similarity;
 #[cfg(test)]
 mod test_rng;
+mod text;
 pub mod tir;
 pub mod tyre;
 pub mod units;

@@ -71,7 +71,7 @@ impl std::fmt::Display for UnknownUnit {
         write!(
             f,
             "unknown unit '{}' (expected one of {})",
-            crate::tir::excerpt(&self.unit),
+            crate::text::excerpt(&self.unit),
             self.expected
         )
     }

@@ -14,7 +14,7 @@ pub use features::{
     CosineFeatures, PeakBranch, SineFeatures,
 };
 
-use crate::mf::sgn;
+use crate::sign::sgn;
 use std::f64::consts::FRAC_2_PI;
 
 /// Why a set of coefficients or curve features cannot be used.

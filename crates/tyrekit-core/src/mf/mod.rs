@@ -32,28 +32,7 @@ mod zeta;
 /// uses 1e-6 for all of them (docs/inputs-and-limits.md#epsilon).
 pub(crate) const EPS: f64 = 1e-6;
 
-/// sgn x in {-1, 0, +1}.
-#[inline]
-pub(crate) fn sgn(x: f64) -> f64 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        0.0
-    }
-}
-
-/// sgn+ x: +1 for x >= 0, else -1; the sign given to epsilon beside a quantity that may be 0
-/// (docs/inputs-and-limits.md#epsilon).
-#[inline]
-pub(crate) fn sgn_plus(x: f64) -> f64 {
-    if x >= 0.0 {
-        1.0
-    } else {
-        -1.0
-    }
-}
+pub(crate) use crate::sign::{sgn, sgn_plus};
 
 pub use batch::{evaluate_batch, evaluate_batch_parallel, evaluate_columns, evaluate_variants};
 pub use error::{EvalError, InvalidParameter};

@@ -77,13 +77,13 @@ macro_rules! register_lanes_common {
                 self.abs().lt(f64::INFINITY)
             }
 
-            /// sgn x in {-1, 0, +1} (docs/model.md#notation), as `mf::sgn`: 0 for NaN.
+            /// sgn x in {-1, 0, +1} (docs/model.md#notation), as `sign::sgn`: 0 for NaN.
             #[inline(always)]
             pub fn sgn(self) -> Lanes {
                 self.gt(0.0).select(1.0, self.lt(0.0).select(-1.0, 0.0))
             }
 
-            /// sgn+ x: +1 for x >= 0, else -1 (docs/model.md#notation), as `mf::sgn_plus`.
+            /// sgn+ x: +1 for x >= 0, else -1 (docs/model.md#notation), as `sign::sgn_plus`.
             #[inline(always)]
             pub fn sgn_plus(self) -> Lanes {
                 self.ge(0.0).select(1.0, -1.0)

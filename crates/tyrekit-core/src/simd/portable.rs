@@ -253,7 +253,7 @@ impl Lanes {
         self.test(self, |x, _| x.is_finite())
     }
 
-    /// sgn x in {-1, 0, +1} (docs/model.md#notation), as `mf::sgn`.
+    /// sgn x in {-1, 0, +1} (docs/model.md#notation), as `sign::sgn`.
     #[inline(always)]
     pub fn sgn(self) -> Lanes {
         self.map(|x| {
@@ -267,7 +267,7 @@ impl Lanes {
         })
     }
 
-    /// sgn+ x: +1 for x >= 0, else -1 (docs/model.md#notation), as `mf::sgn_plus`.
+    /// sgn+ x: +1 for x >= 0, else -1 (docs/model.md#notation), as `sign::sgn_plus`.
     #[inline(always)]
     pub fn sgn_plus(self) -> Lanes {
         self.map(|x| if x >= 0.0 { 1.0 } else { -1.0 })

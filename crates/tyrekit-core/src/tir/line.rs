@@ -1,5 +1,6 @@
 //! Splitting property-file text into lines and classifying each line (docs/tir-format.md#grammar).
 
+use crate::text::excerpt;
 use std::borrow::Cow;
 
 /// The value right of the `=` of an assignment.
@@ -56,21 +57,6 @@ pub(crate) fn split_lines(text: &str) -> impl Iterator<Item = &str> {
 /// The 1-based line number of the position just after `prefix`.
 pub(crate) fn line_number_after(prefix: &str) -> usize {
     split_lines(prefix).count() + usize::from(prefix.is_empty() || prefix.ends_with(['\r', '\n']))
-}
-
-/// The most characters of a line that a message quotes.
-const EXCERPT_CHARS: usize = 200;
-
-/// `text` for a message: as it is, or cut after [`EXCERPT_CHARS`] characters with a note of its length.
-pub(crate) fn excerpt(text: &str) -> Cow<'_, str> {
-    match text.char_indices().nth(EXCERPT_CHARS) {
-        None => Cow::Borrowed(text),
-        Some((end, _)) => Cow::Owned(format!(
-            "{}... ({} characters)",
-            &text[..end],
-            text.chars().count()
-        )),
-    }
 }
 
 fn is_blank(c: char) -> bool {

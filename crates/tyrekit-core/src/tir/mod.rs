@@ -22,7 +22,7 @@ mod line;
 mod read;
 mod write;
 
-pub(crate) use line::excerpt;
+use crate::text::excerpt;
 
 use crate::tyre::Tyre;
 use std::path::Path;

@@ -1,8 +1,9 @@
 //! The reader: property-file text to a [`Tyre`] (docs/tir-format.md).
 
-use super::line::{classify, excerpt, split_lines, Line, Value};
+use super::line::{classify, split_lines, Line, Value};
 use super::TirError;
 use crate::params::{self, Params, PARAMS};
+use crate::text::excerpt;
 use crate::tyre::{Entry, FileFormat, Table, Tyre};
 use crate::units::UnitSystem;
 use std::collections::HashMap;

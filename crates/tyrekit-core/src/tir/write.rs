@@ -15,9 +15,9 @@
 //!   as `(NAME)` and its rows after the section's assignments. No blank lines (MFeval refuses whitespace-only
 //!   lines).
 
-use super::line::excerpt;
 use super::{read, WriteError};
 use crate::params::{ParamInfo, PARAMS};
+use crate::text::excerpt;
 use crate::tyre::{Table, Tyre};
 use std::collections::{HashMap, HashSet};
 
