@@ -22,7 +22,6 @@ from typing import (
     Callable,
     ContextManager,
     Dict,
-    FrozenSet,
     Iterator,
     List,
     Mapping,
@@ -347,18 +346,7 @@ def fit(
             tyre = parse_tir(start.to_tir_string(), "start")
             set_ranges(tyre, dataset)
         outcomes: List[StageOutcome] = []
-        inner = _Settings(
-            least_squares,
-            frozenset(chosen.fixed),
-            all_bounds,
-            chosen.loss,
-            chosen.f_scale,
-            chosen.max_samples,
-            chosen.max_iterations,
-            chosen.alpha_pure,
-            kappa_pure,
-            progress,
-        )
+        inner = _Settings(least_squares, chosen, all_bounds, progress)
 
         def run(st: Stage, refits: bool) -> None:
             outcomes.append(_run_stage(inner, st, tyre, dataset, start is None))
@@ -368,7 +356,7 @@ def fit(
                 done = next((i for i, o in enumerate(outcomes) if o.stage == name and not o.skipped), None)
                 if done is not None:
                     again = _run_stage(
-                        replace(inner, fixed=inner.fixed | set(outcomes[done].passed_over)),
+                        replace(inner, fit=inner.fit.but(fixed=inner.fit.fixed + outcomes[done].passed_over)),
                         replace(stage(name), domain=domain),
                         tyre,
                         dataset,
@@ -381,7 +369,9 @@ def fit(
             if st.name in wanted and st.name in REFINED_STAGES:
                 run(st, not refining)
         if refining:
-            outcomes.append(_refine(replace(inner, max_samples=chosen.refine_samples), tyre, dataset, outcomes))
+            outcomes.append(
+                _refine(replace(inner, fit=chosen.but(max_samples=chosen.refine_samples)), tyre, dataset, outcomes)
+            )
         for st in STAGES:
             if st.name in wanted and st.name not in REFINED_STAGES:
                 run(st, True)
@@ -513,17 +503,12 @@ def _refitted(first: StageOutcome, again: StageOutcome, after: str) -> StageOutc
 
 @dataclass(frozen=True)
 class _Settings:
-    """The options of :func:`fit` that every stage and the refinement use."""
+    """What every stage and the refinement use: the fit's settings, the optimiser, the bounds of every key (the
+    user's over :data:`tyrekit.fit.stages.BOUNDS`) and the progress callback."""
 
     least_squares: Callable[..., object]
-    fixed: FrozenSet[str]
+    fit: FitSettings
     bounds: Mapping[str, Tuple[float, float]]
-    loss: str
-    f_scale: float
-    max_samples: int
-    max_iterations: int
-    alpha_pure: float
-    kappa_pure: float
     progress: Optional[ProgressCallback]
 
     def least_squares_fit(self, problem: "_Problem", max_nfev: int, tr_solver: str = "exact") -> Tuple[Array, str]:
@@ -538,8 +523,8 @@ class _Settings:
                 bounds=problem.bounds(),
                 method="trf",
                 tr_solver=tr_solver,
-                loss=self.loss,
-                f_scale=self.f_scale,
+                loss=self.fit.loss,
+                f_scale=self.fit.f_scale,
                 x_scale="jac",
                 max_nfev=max_nfev,
                 ftol=FTOL,
@@ -564,7 +549,7 @@ def _refine(settings: _Settings, tyre: Tyre, dataset: Dataset, outcomes: Sequenc
     The stages fit one channel at a time on the samples of their domain (a subset of at most ``max_samples``
     each), so a later stage cannot correct what an earlier one absorbed: M_z keeps the F_y0 curve, whose
     parameters were fitted to F_y alone; F_x0 sees only the sweeps at alpha ~ 0. Here the residuals are those of
-    every channel of :data:`REFINE_TARGETS` on every sample (an even subset of at most ``settings.max_samples``), each
+    every channel of :data:`REFINE_TARGETS` on every sample (an even subset of at most the refinement's samples), each
     group of (kind of sweep, channel) weighted by 1 / (its RMS error at the start x sqrt(its samples)), so
     that each group counts the same and the cost is the sum of the groups' relative mean squares: the fit cannot
     buy F_x with M_z. Every stage's constraints hold, at the levels of all the data and across the file's load
@@ -589,7 +574,7 @@ def _refine(settings: _Settings, tyre: Tyre, dataset: Dataset, outcomes: Sequenc
             0.0,
             skipped="no force or moment stage was fitted",
         )
-    data = _even_subset(dataset, settings.max_samples)
+    data = _even_subset(dataset, settings.fit.max_samples)
     channels = [c for c in dict.fromkeys(c for _, targets in REFINE_TARGETS for c in targets) if c in data]
     model = dict(zip(channels, model_outputs(tyre, data, channels)))
     groups: List[Tuple[str, Mask, float]] = []
@@ -662,7 +647,9 @@ def _run_stage(settings: _Settings, st: Stage, tyre: Tyre, dataset: Dataset, see
     clock = time.perf_counter()
     if st.channel not in dataset:
         return _skip(st, 0, f"no {st.channel} channel in the data")
-    mask = domain_mask(dataset, st.domain, settings.alpha_pure, settings.kappa_pure) & np.isfinite(dataset[st.channel])
+    mask = domain_mask(dataset, st.domain, settings.fit.alpha_pure, settings.fit.kappa_pure) & np.isfinite(
+        dataset[st.channel]
+    )
     data = dataset.select(mask)
     if len(data) < MIN_SAMPLES:
         return _skip(
@@ -676,7 +663,7 @@ def _run_stage(settings: _Settings, st: Stage, tyre: Tyre, dataset: Dataset, see
     free: List[str] = []
     for key in st.parameters:
         missing = levels.missing(key)
-        if key in settings.fixed:
+        if key in settings.fit.fixed:
             kept.append((key, "fixed by the user"))
         elif missing:
             kept.append((key, "data lack " + ", ".join(missing)))
@@ -684,13 +671,13 @@ def _run_stage(settings: _Settings, st: Stage, tyre: Tyre, dataset: Dataset, see
             free.append(key)
     if seed:
         seed_data = dataset if st.domain == "combined" else data
-        for key, value in seeds_for(st.name, tyre, seed_data, settings.alpha_pure, settings.kappa_pure).items():
+        for key, value in seeds_for(st.name, tyre, seed_data, settings.fit.alpha_pure, settings.fit.kappa_pure).items():
             if key in free and math.isfinite(value):
                 lo, hi = settings.bounds.get(key, (-math.inf, math.inf))
                 params[key] = float(np.clip(value, lo, hi))
     if not free:
         return _skip(st, len(data), "no parameter of the stage is identifiable or free")
-    subset = _even_subset(data, settings.max_samples)
+    subset = _even_subset(data, settings.fit.max_samples)
     alternatives = [a for a in ALTERNATIVES.get(st.name, ()) if all(k in free for k in a.keys)]
     if settings.progress is not None:
         settings.progress(
@@ -793,7 +780,7 @@ def _fit_passes(
             counts[1],
             [data.files()] if st.name in RUN_OFFSETS else None,
         )
-        x, message = settings.least_squares_fit(problem, settings.max_iterations)
+        x, message = settings.least_squares_fit(problem, settings.fit.max_iterations)
         initial_cost = problem.initial_cost if math.isnan(initial_cost) else initial_cost
         counts[0], counts[1] = problem.iterations, problem.nfev
         cost = problem.cost(x)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, fields, replace
-from typing import Any, Dict, Mapping, Optional, Tuple
+from typing import Any, Dict, Mapping, Optional, Tuple, TypeVar
 
 from tyrekit.fit.stages import STAGE_NAMES
 from tyrekit.tyre import PARAMETERS
@@ -35,8 +35,37 @@ def _flag(name: str, text: str, metavar: str = "", least: Optional[float] = None
     return {"flag": name, "help": text, "metavar": metavar, "least": least, **more}
 
 
+_Self = TypeVar("_Self", bound="_Changeable")
+
+
+class _Changeable:
+    """What both settings classes share: a changed copy."""
+
+    def but(self: _Self, **changes: Any) -> _Self:
+        """A copy with ``changes``, checked (as a new one is).
+
+        Parameters
+        ----------
+        **changes : Any
+            Fields and their new values.
+
+        Returns
+        -------
+        settings
+            The copy, of the same class.
+
+        Raises
+        ------
+        FitError
+            For a value the settings refuse.
+        TypeError
+            For a name that is not a field.
+        """
+        return replace(self, **changes)  # type: ignore[type-var]
+
+
 @dataclass(frozen=True)
-class Conditioning:
+class Conditioning(_Changeable):
     """How :func:`tyrekit.fit.condition` labels the samples and drops warm-up, transients and unsettled ones."""
 
     settle_time: float = field(
@@ -66,24 +95,9 @@ class Conditioning:
         if self.drift not in DRIFTS:
             raise FitError(f"drift must be one of {', '.join(DRIFTS)}, got {self.drift!r}")
 
-    def but(self, **changes: Any) -> "Conditioning":
-        """A copy with ``changes``, checked.
-
-        Parameters
-        ----------
-        **changes : Any
-            Fields and their new values.
-
-        Returns
-        -------
-        Conditioning
-            The copy.
-        """
-        return replace(self, **changes)
-
 
 @dataclass(frozen=True)
-class FitSettings:
+class FitSettings(_Changeable):
     """How :func:`tyrekit.fit.fit` fits: the stages, what it may change, the optimiser and the samples it uses."""
 
     stages: Tuple[str, ...] = field(
@@ -147,28 +161,6 @@ class FitSettings:
         if self.loss not in LOSSES:
             raise FitError(f"unknown loss {self.loss!r}; losses: {', '.join(LOSSES)}")
         _check_least(self)
-
-    def but(self, **changes: Any) -> "FitSettings":
-        """A copy with ``changes``, checked.
-
-        Parameters
-        ----------
-        **changes : Any
-            Fields and their new values.
-
-        Returns
-        -------
-        FitSettings
-            The copy.
-
-        Raises
-        ------
-        FitError
-            For an unknown stage, loss or parameter, or bounds with low >= high.
-        TypeError
-            For a name that is not a field.
-        """
-        return replace(self, **changes)
 
 
 def _check_least(settings: Any) -> None:

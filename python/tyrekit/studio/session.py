@@ -16,7 +16,7 @@ import threading
 import time
 import warnings
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional, Sequence, Tuple, Union
+from typing import TYPE_CHECKING, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -30,6 +30,9 @@ from tyrekit.io.tir import parse_tir
 from tyrekit.io.ttc import parse_ttc_dat, parse_ttc_mat
 from tyrekit.io.tydex import parse_tydex
 from tyrekit.tyre import Tyre
+
+if TYPE_CHECKING:
+    from tyrekit.fit.settings import FitSettings
 
 DATA_SUFFIXES = (".mat", ".dat", ".tdx", ".csv")
 """Measurement files the studio opens."""
@@ -70,8 +73,8 @@ class Message:
 class FitJob:
     """A fit running in a background thread: its progress, and its result or error when it ends."""
 
-    settings: object
-    """The :class:`tyrekit.fit.FitSettings` it fits with."""
+    settings: "FitSettings"
+    """How it fits."""
     state: str = "running"
     """"running", "done", "failed" or "cancelled"."""
     stage: str = ""
@@ -588,7 +591,7 @@ class Session:
         try:
             with warnings.catch_warnings(record=True) as caught:
                 warnings.simplefilter("always")
-                result = fit(data, job.settings, start=start, progress=progress)  # type: ignore[arg-type]
+                result = fit(data, job.settings, start=start, progress=progress)
                 if others:
                     result = compare(result, others)
             job.warnings = tuple(dict.fromkeys(str(w.message) for w in caught))
