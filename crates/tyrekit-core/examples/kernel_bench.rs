@@ -4,28 +4,16 @@
 //!
 //! Run: `cargo run --release -p tyrekit-core --example kernel_bench [-- POINTS]` (default 10^6).
 
+mod support;
+
 use std::time::Instant;
-use tyrekit_core::mf::{
-    evaluate_columns, BatchInput, Formulation, Outputs, N_OUTPUTS, OUTPUT_NAMES,
-};
+use support::{batch, Lcg};
+use tyrekit_core::mf::{evaluate_columns, Formulation, Outputs, N_OUTPUTS, OUTPUT_NAMES};
 use tyrekit_core::tir::read_tir;
 use tyrekit_core::{Input, Model, Options};
 
 /// Timed runs per case; the fastest counts.
 const RUNS: usize = 5;
-
-/// A deterministic stream of numbers in [0, 1) (a 64-bit linear congruential generator).
-struct Lcg(u64);
-
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
 
 /// Nanoseconds a point of the fastest of [`RUNS`] runs of `f` over `n` points.
 fn ns_per_point(n: usize, mut f: impl FnMut()) -> f64 {
@@ -56,7 +44,7 @@ fn points(model: &Model, n: usize) -> [Vec<f64>; 7] {
     let p = model.params();
     let mut rng = Lcg(20240611);
     let mut column =
-        |lo: f64, hi: f64| -> Vec<f64> { (0..n).map(|_| lo + (hi - lo) * rng.next()).collect() };
+        |lo: f64, hi: f64| -> Vec<f64> { (0..n).map(|_| rng.uniform(lo, hi)).collect() };
     [
         column(0.3 * p.FNOMIN, 1.5 * p.FNOMIN),
         column(-0.3, 0.3),
@@ -70,20 +58,6 @@ fn points(model: &Model, n: usize) -> [Vec<f64>; 7] {
         vec![p.LONGVL; n],
         vec![p.INFLPRES; n],
     ]
-}
-
-/// The points as a batch.
-fn batch(c: &[Vec<f64>; 7]) -> BatchInput<'_> {
-    BatchInput {
-        fz: &c[0],
-        kappa: &c[1],
-        alpha: &c[2],
-        gamma: &c[3],
-        phit: &c[4],
-        vx: &c[5],
-        p: &c[6],
-        omega: None,
-    }
 }
 
 /// Nanoseconds a point of the scalar path over the points `c`, one point at a time, working out `outputs`.
@@ -117,7 +91,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = "../../examples/MagicFormula61_Parameters.tir";
     let model = model_of(path, false)?;
     let c = points(&model, n);
-    let inputs = batch(&c);
+    let inputs = batch(&c, None);
     let all: Vec<usize> = (0..N_OUTPUTS).collect();
     let forces: Vec<usize> = ["fx", "fy", "mz", "mx", "my"]
         .iter()
@@ -145,7 +119,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     ] {
         let model = model_of(path, turn_slip)?;
         let c = points(&model, n);
-        let inputs = batch(&c);
+        let inputs = batch(&c, None);
         let file = path.rsplit('/').next().unwrap_or(path);
         let name = if turn_slip {
             format!("{file} with turn slip")

@@ -3,36 +3,24 @@
 //!
 //! Inputs and outputs are ISO-W (TYDEX W-axis) at the contact point, SI units.
 
-mod aligning;
 mod batch;
-mod carcass;
-mod contact_patch;
 mod error;
 mod inputs;
 mod lanes;
-mod lateral;
-mod longitudinal;
 mod model;
 pub mod options;
 mod outputs;
-mod overturning;
 pub mod ply_conicity;
 mod point;
-mod rolling;
-mod rolling_radius;
 #[cfg(test)]
 mod tests;
-mod turn_slip;
 pub mod variant;
-mod vertical;
-mod vertical_62;
-mod zeta;
 
 /// The small quantity epsilon of the denominators of Pacejka (2012) (4.E6a, 4.E16, 4.E26, 4.E27, 4.E39); MF-Tyre
 /// uses 1e-6 for all of them (docs/inputs-and-limits.md#epsilon).
 pub(crate) const EPS: f64 = 1e-6;
 
-pub(crate) use crate::sign::{sgn, sgn_plus};
+pub(crate) use crate::sign::sgn_plus;
 
 pub use batch::{evaluate_batch, evaluate_batch_parallel, evaluate_columns, evaluate_variants};
 pub use error::{EvalError, InvalidParameter};
@@ -115,6 +103,13 @@ macro_rules! outputs {
             /// Every field outside `outputs` set to NaN.
             pub(crate) fn keep(&mut self, outputs: Outputs) {
                 $( if !outputs.contains(Outputs::$bit) { self.$field = f64::NAN; } )*
+            }
+        }
+
+        impl From<OutputLanes<f64>> for Output {
+            /// The outputs of one point, worked out over one f64 (`point`).
+            fn from(x: OutputLanes<f64>) -> Output {
+                Output { $( $field: x.$field, )* }
             }
         }
 

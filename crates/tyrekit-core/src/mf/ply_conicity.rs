@@ -6,13 +6,13 @@
 //! Pacejka (2012) leaves out (4.112)-(4.114); the relations used here are those reconstructed in
 //! docs/errata.md#ply-conicity (D1-D3) from (4.107)-(4.111) and (4.115)-(4.116).
 
-use super::inputs::prepare;
-use super::lateral;
 pub use super::model::Equivalent;
 use super::model::{Effective, Model};
+use super::point::equations::{
+    camber_stiffness, cornering_stiffness, lateral_curve, prepare, Inputs, Zeta,
+};
 use super::variant::PlyConicity;
-use super::zeta::Zeta;
-use super::{sgn_plus, Input, EPS};
+use super::{sgn_plus, EPS};
 
 /// The four near-origin stiffnesses of (4.107)-(4.111), signed as the model's (ISO-W for ISO files).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -79,7 +79,7 @@ impl Model {
         let prm = &self.p;
         let pt = prepare(
             self,
-            &Input {
+            &Inputs {
                 fz,
                 kappa: 0.0,
                 alpha: 0.0,
@@ -90,7 +90,9 @@ impl Model {
                 omega: None,
             },
         );
-        let flat = lateral::pure(self, &pt, true, &Zeta::NONE);
+        // F_y0 at gamma* = 0 without spin, as far as its shifts (4.E27), (4.E29) and cornering stiffness (4.E25)
+        let kya = cornering_stiffness(self, &pt, 0.0, 1.0);
+        let flat = lateral_curve(self, &pt, true, &Zeta::none(), kya).rest;
         let dt0 = pt.fz_floor
             * (prm.UNLOADED_RADIUS / pt.fz0_adapted)
             * (prm.QDZ1 + prm.QDZ2 * pt.dfz)
@@ -98,7 +100,7 @@ impl Model {
             * prm.LTR; // (4.E42)
         let stiffnesses = Stiffnesses {
             c_f_alpha: flat.kya,
-            c_f_gamma: lateral::camber_stiffness(self, &pt),
+            c_f_gamma: camber_stiffness(self, &pt),
             c_m_alpha: dt0 * flat.kya, // (4.E48)
             c_m_gamma: pt.fz_floor
                 * prm.UNLOADED_RADIUS

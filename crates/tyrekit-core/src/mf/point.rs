@@ -1,18 +1,26 @@
-//! One operating point to [`Output`]: the chain of equations, and what a selection of outputs needs of it.
+//! One operating point to [`Output`]: the chain of equations over one f64 (`crate::simd::scalar`), and what a
+//! selection of outputs needs of it.
 
-use super::aligning::{self, Aligning, Forces};
 use super::error::EvalError;
-use super::inputs::{is_operating_point, prepare, Point};
-use super::lateral::PureLateral;
-use super::longitudinal::PureLongitudinal;
+use super::inputs::is_operating_point;
 use super::model::Model;
 use super::variant::Options;
-use super::zeta::Zeta;
-use super::{
-    carcass, contact_patch, lateral, longitudinal, overturning, rolling, rolling_radius, turn_slip,
-    vertical, vertical_62, Input, Output, Outputs,
-};
+use super::{Input, Output, Outputs};
 use crate::params::Params;
+use crate::simd::scalar as simd;
+#[allow(
+    clippy::duplicate_mod,
+    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
+)]
+#[path = "chain.rs"]
+mod chain;
+#[allow(
+    clippy::duplicate_mod,
+    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
+)]
+#[path = "equations.rs"]
+pub(super) mod equations;
+use equations::Inputs;
 
 impl Model {
     /// Evaluate one operating point: every output ([`Model::evaluate_outputs`] of [`Outputs::ALL`]).
@@ -41,173 +49,21 @@ impl Model {
         if !is_operating_point(input) {
             return Output::nan();
         }
-        let pt = prepare(self, input);
-        let cz0 = vertical::pressure_stiffness(self, &pt);
-        let (omega, re) = if need.omega {
-            rolling_radius::rolling_radius(self, &pt, cz0, input.omega)
-        } else {
-            (f64::NAN, f64::NAN)
-        };
-        let mut z = if self.opts.turn_slip && (need.long || need.lat) {
-            turn_slip::spin(self, &pt, omega)
-        } else {
-            Zeta::NONE
-        };
-        let long = if need.long {
-            longitudinal::pure(self, &pt, &z)
-        } else {
-            PureLongitudinal::NAN
-        };
-        let lat = if need.lat {
-            lateral::pure(self, &pt, false, &z)
-        } else {
-            PureLateral::NAN
-        };
-        let fx = if need.fx {
-            longitudinal::g_x_alpha(self, &pt) * long.fx0 // (4.E50)
-        } else {
-            f64::NAN
-        };
-        let (gyk, fy) = if need.fy {
-            let gyk = lateral::g_y_kappa(self, &pt, pt.gamma_s);
-            let fy = gyk * lat.fy0 + lateral::s_vy_kappa(self, &pt, lat.muy, &z); // (4.E58)
-            (gyk, fy)
-        } else {
-            (f64::NAN, f64::NAN)
-        };
-        let torque = if need.torque {
-            self.aligning_torque(&pt, &mut z, &long, &lat, gyk, fx, fy)
-        } else {
-            Aligning::NAN
-        };
-        let mx = if need.asked.contains(Outputs::MX) {
-            overturning::mx(self, &pt, fy)
-        } else {
-            f64::NAN
-        };
-        let my = if need.asked.contains(Outputs::MY) {
-            rolling::my(self, &pt, fx)
-        } else {
-            f64::NAN
-        };
-        let (rho, rl, cz) = if !need.vertical {
-            (f64::NAN, f64::NAN, f64::NAN)
-        } else if self.forms.vertical_62 {
-            vertical_62::loaded_radius(self, &pt, omega, fx, fy)
-        } else {
-            vertical::deflection(self, &pt, omega, fx, fy)
-        };
-        let (two_a, two_b) = if need.asked.intersects(Outputs::TWO_A | Outputs::TWO_B) {
-            contact_patch::contact_patch(self, &pt, cz0)
-        } else {
-            (f64::NAN, f64::NAN)
-        };
-        let (cx, cy) = if need.carcass {
-            carcass::stiffness(self, &pt)
-        } else {
-            (f64::NAN, f64::NAN)
-        };
-        let (sigmax, sigmay) = if need.asked.intersects(Outputs::SIGMAX | Outputs::SIGMAY) {
-            carcass::relaxation_lengths(self, &pt, long.kxk, lat.kya, cx, cy)
-        } else {
-            (f64::NAN, f64::NAN)
-        };
-        let muy = if self.opts.limits {
-            lat.muy.abs()
-        } else {
-            lat.muy
-        }; // docs/outputs.md#force-extras
-        Output {
-            fx,
-            fy,
-            fz: pt.fz_raw,
-            mx,
-            my,
-            mz: torque.mz,
-            kappa: pt.kappa_out,
-            alpha: if input.vx == 0.0 { 0.0 } else { input.alpha }, // docs/outputs.md#outputs
-            gamma: input.gamma,
-            phit: pt.phit,
-            vx: input.vx,
-            p: pt.p,
-            re,
-            rho,
-            two_a,
-            t: torque.t,
-            mux: long.mux,
-            muy,
-            omega,
-            rl,
-            two_b,
-            mzr: torque.mzr,
-            cx,
-            cy,
-            cz,
-            kya: lat.kya,
-            sigmax,
-            sigmay,
-            kxk: long.kxk,
-        }
+        chain::chunk(self, &inputs(input), need).into()
     }
+}
 
-    /// M_z with t and M_zr (4.E71)-(4.E78) from the pure-slip results, G_y_kappa and the combined forces; with
-    /// turn slip it first sets zeta_7, zeta_8 in `z`.
-    #[allow(
-        clippy::too_many_arguments,
-        reason = "the quantities of the force chain the torque is built from"
-    )]
-    fn aligning_torque(
-        &self,
-        pt: &Point,
-        z: &mut Zeta,
-        long: &PureLongitudinal,
-        lat: &PureLateral,
-        gyk: f64,
-        fx: f64,
-        fy: f64,
-    ) -> Aligning {
-        let fy_prime = if self.forms.mz_52 {
-            // MF 5.2: F_y less its kappa-induced part, that part with mu_y at zero camber and no spin
-            // (docs/outputs.md#mf52)
-            let flat = if pt.gamma_s == 0.0 && pt.gamma_shift == 0.0 {
-                *lat
-            } else {
-                lateral::pure(self, pt, true, z)
-            };
-            fy - lateral::s_vy_kappa(self, pt, flat.muy, &Zeta::NONE)
-        } else if self.forms.book_fy_prime {
-            // (4.E74): G_y_kappa and F_y0 with gamma = phi_t = 0, where every zeta is 1
-            let flat = if pt.gamma_s == 0.0 && pt.gamma_shift == 0.0 && !self.opts.turn_slip {
-                *lat
-            } else {
-                lateral::pure(self, pt, true, &Zeta::NONE)
-            };
-            lateral::g_y_kappa(self, pt, 0.0) * flat.fy0
-        } else {
-            // MF-Tyre: G_y_kappa at the actual camber, F_y0 at gamma* = 0 with the spin factors kept
-            // (docs/mf-tyre-forms.md#fy-prime)
-            let flat = if pt.gamma_s == 0.0 && pt.gamma_shift == 0.0 {
-                *lat
-            } else {
-                lateral::pure(self, pt, true, z)
-            };
-            gyk * flat.fy0
-        };
-        if self.opts.turn_slip {
-            turn_slip::spin_moment(self, pt, z, lat.muy, gyk);
-        }
-        aligning::combined(
-            self,
-            pt,
-            z,
-            &Forces {
-                fy0: lat,
-                fy_prime,
-                kxk: long.kxk,
-                fx,
-                fy,
-            },
-        )
+/// `input` as the equations take it.
+pub(super) fn inputs(input: &Input) -> Inputs {
+    Inputs {
+        fz: input.fz,
+        kappa: input.kappa,
+        alpha: input.alpha,
+        gamma: input.gamma,
+        phit: input.phit,
+        vx: input.vx,
+        p: input.p,
+        omega: input.omega,
     }
 }
 

@@ -2,8 +2,8 @@
 //! states.
 //! (The MFeval reference outputs are checked by the Python test suite, tests/test_reference_mfeval.py.)
 
-use super::inputs::prepare;
-use super::zeta::Zeta;
+use super::point::equations::{self as eq, Point, PureLateral, Vertical62, Zeta};
+use super::point::inputs;
 use super::*;
 use crate::params::Params;
 use crate::test_rng::Rng;
@@ -169,6 +169,25 @@ fn hand_params() -> Params {
     p
 }
 
+/// The equations' processing of `input` (docs/inputs-and-limits.md#order), (4.E1)-(4.E8).
+fn prepare(m: &Model, input: &Input) -> Point {
+    eq::prepare(m, &inputs(input))
+}
+
+/// F_x0 (4.E9) at `pt` without spin.
+fn pure_fx0(m: &Model, pt: &Point) -> f64 {
+    let c = eq::longitudinal_curve(m, pt, &Zeta::none());
+    eq::longitudinal_pure(m, pt, &c, c.curve.value()).fx0
+}
+
+/// F_y0 (4.E19) at `pt`, at the actual camber or with gamma* = 0 (`flat`), with the spin factors `z`.
+fn pure_lateral(m: &Model, pt: &Point, flat: bool, z: &Zeta) -> PureLateral {
+    let gamma_s = if flat { 0.0 } else { pt.gamma_s };
+    let kya = eq::cornering_stiffness(m, pt, gamma_s, z.z3);
+    let c = eq::lateral_curve(m, pt, flat, z, kya);
+    eq::lateral_pure(m, pt, &c, c.curve.value())
+}
+
 fn point(fz: f64, kappa: f64, alpha: f64, gamma: f64) -> Input {
     Input {
         fz,
@@ -272,12 +291,12 @@ fn combined_slip_reduces_to_pure_slip() {
         for i in 0..41 {
             let kappa = -0.4 + 0.02 * i as f64;
             let input = point(4500.0, kappa, 0.0, 0.02);
-            let pure = longitudinal::pure(&m, &prepare(&m, &input), &Zeta::NONE).fx0;
+            let pure = pure_fx0(&m, &prepare(&m, &input));
             assert_eq!(m.evaluate(&input).fx, pure, "{opts:?} kappa {kappa}");
             let alpha = -0.3 + 0.015 * i as f64;
             let input = point(4500.0, 0.0, alpha, 0.02);
             let pt = prepare(&m, &input);
-            let pure = lateral::pure(&m, &pt, false, &Zeta::NONE).fy0;
+            let pure = pure_lateral(&m, &pt, false, &Zeta::none()).fy0;
             assert_eq!(m.evaluate(&input).fy, pure, "{opts:?} alpha {alpha}");
         }
     }
@@ -302,7 +321,7 @@ fn slopes_at_the_curve_centre_are_the_slip_stiffnesses() {
             "Fz {fz}: dFx/dkappa {slope} vs K_xkappa {kxk}"
         );
         let pt = prepare(&m, &point(fz, 0.0, 0.0, 0.0));
-        let centre = -lateral::pure(&m, &pt, true, &Zeta::NONE).shy; // alpha_y = 0 (4.E20)
+        let centre = -pure_lateral(&m, &pt, true, &Zeta::none()).shy; // alpha_y = 0 (4.E20)
         let slope = (at(0.0, centre + h).fy - at(0.0, centre - h).fy) / (2.0 * h);
         let kya = at(0.0, centre).kya;
         assert!(
@@ -811,9 +830,9 @@ fn peak_spin_torque_tends_to_its_asymptote_and_starts_with_the_camber_torque_sti
             ..point(4500.0, 0.0, 0.0, 0.0)
         };
         let pt = prepare(&m, &input);
-        let mut z = turn_slip::spin(&m, &pt, 0.0);
-        let muy = lateral::pure(&m, &pt, true, &z).muy;
-        turn_slip::spin_moment(&m, &pt, &mut z, muy, 1.0);
+        let mut z = eq::spin(&m, &pt, 0.0);
+        let muy = pure_lateral(&m, &pt, true, &z).muy;
+        eq::spin_moment(&m, &pt, &mut z, muy, 1.0);
         (z.z8 - 1.0, muy, pt.dfz) // (4.92)
     };
     // (4.95): M_z_phi_inf = q_Crphi1 mu_y R_o F_z sqrt(F_z/F'_zo) lambda_Mphi, reached as R -> 0 (phi_t -> inf).
@@ -952,8 +971,15 @@ fn mf62_loaded_radius_is_the_physical_root_below_the_free_radius() {
             let input = point(fz, 0.02, -0.05, gamma);
             let o = m.evaluate(&input);
             let pt = prepare(&m, &input);
-            let r_omega = rolling_radius::free_radius(&m, o.omega);
-            let (load, rho) = vertical_62::load(&m, &pt, r_omega, o.rl, o.omega, o.fx, o.fy);
+            let v = Vertical62 {
+                r_omega: eq::free_radius(&m, o.omega),
+                omega: o.omega,
+                fx: o.fx,
+                fy: o.fy,
+                tan_gamma: pt.gamma.tan().abs(),
+            };
+            let r_omega = v.r_omega;
+            let (load, rho) = eq::load_62(&m, &pt, &v, o.rl);
             assert!(
                 (load - fz).abs() < 1e-9 * fz,
                 "gamma {gamma} Fz {fz}: F_z(R_l) = {load}"
@@ -965,7 +991,7 @@ fn mf62_loaded_radius_is_the_physical_root_below_the_free_radius() {
             // No root between R_l and R_Omega: the load stays below the target there.
             for k in 1..50 {
                 let rl = o.rl + (r_omega - o.rl) * k as f64 / 50.0;
-                assert!(vertical_62::load(&m, &pt, r_omega, rl, o.omega, o.fx, o.fy).0 < fz);
+                assert!(eq::load_62(&m, &pt, &v, rl).0 < fz);
             }
         }
     }
@@ -989,7 +1015,7 @@ fn mf52_forms_replace_the_mf61_ones() {
     .unwrap();
     let o = m.evaluate(&point(4000.0, 0.0, 0.0, 0.05));
     let pt = prepare(&m, &point(4000.0, 0.0, 0.0, 0.05));
-    let lat = lateral::pure(&m, &pt, false, &Zeta::NONE);
+    let lat = pure_lateral(&m, &pt, false, &Zeta::none());
     assert!(
         (lat.shy - (p.PHY1 + p.PHY3 * 0.05)).abs() < 1e-15,
         "S_Hy {}",
@@ -1199,40 +1225,6 @@ fn the_ply_conicity_option_builds_the_effective_model() {
     );
 }
 
-/// Every combination of the options: variant, input forms, limits, turn slip, formulation, ply-steer and conicity.
-pub(super) fn every_combination() -> Vec<Options> {
-    let mut all = Vec::new();
-    for variant in [Variant::MfTyre, Variant::Book] {
-        for slip_angle in [SlipAngleInput::Angle, SlipAngleInput::Tangent] {
-            for camber in [CamberInput::Angle, CamberInput::Sine] {
-                for limits in [true, false] {
-                    for turn_slip in [true, false] {
-                        for formulation in [Formulation::Mf61, Formulation::Mf62, Formulation::Mf52]
-                        {
-                            for ply_conicity in [
-                                PlyConicity::AsFitted,
-                                PlyConicity::Effective,
-                                PlyConicity::EffectiveMirrored,
-                            ] {
-                                all.push(Options {
-                                    variant,
-                                    slip_angle,
-                                    camber,
-                                    limits,
-                                    turn_slip,
-                                    formulation,
-                                    ply_conicity,
-                                });
-                            }
-                        }
-                    }
-                }
-            }
-        }
-    }
-    all
-}
-
 /// Random operating points over the whole range: lift-off, standstill and backward running, large slips,
 /// turn slip, the wheel speed given or estimated.
 fn random_points(draw: &mut Rng, n: usize) -> Vec<Input> {
@@ -1277,7 +1269,7 @@ fn selected_outputs_are_bit_identical_to_the_full_evaluation() {
     for (name, value) in [("PHY1", 0.003), ("PVY1", 0.02), ("QDZ6", 0.004)] {
         params.set(name, value);
     }
-    for opts in every_combination() {
+    for opts in Options::every_combination() {
         let m = Model::new(params.clone(), opts).unwrap();
         for input in random_points(&mut draw, 24) {
             let full = m.evaluate(&input).to_array();

@@ -6,6 +6,7 @@
 //! are the differences between the Magic Formula versions (MF 6.1, 6.2, 5.2: docs/mf-tyre-forms.md#versions). The
 //! equations branch on those fields and nowhere else on the variant or the version.
 
+use super::options::Choice;
 use crate::tyre::FileFormat;
 
 /// Which equation set to evaluate.
@@ -112,6 +113,36 @@ impl Default for Options {
 }
 
 impl Options {
+    /// Every combination of the options: variant, input forms, limits, turn slip, formulation, ply-steer and
+    /// conicity, the last varying fastest.
+    pub fn every_combination() -> Vec<Options> {
+        let mut all = Vec::new();
+        for &variant in Variant::ALL {
+            for &slip_angle in SlipAngleInput::ALL {
+                for &camber in CamberInput::ALL {
+                    for limits in [true, false] {
+                        for turn_slip in [true, false] {
+                            for &formulation in Formulation::ALL {
+                                for &ply_conicity in PlyConicity::ALL {
+                                    all.push(Options {
+                                        variant,
+                                        slip_angle,
+                                        camber,
+                                        limits,
+                                        turn_slip,
+                                        formulation,
+                                        ply_conicity,
+                                    });
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        all
+    }
+
     /// Pacejka (2012) as printed: book forms with alpha* = tan(alpha) sgn(V_x) (4.E3) and gamma* = sin(gamma) (4.E4),
     /// no limit checks.
     pub fn book() -> Self {

@@ -53,6 +53,8 @@ use std::arch::x86_64::{
 };
 use std::ops::{Add, Div, Mul, Neg, Not, Sub};
 
+lanes_of_the_equations!();
+
 /// Whether the CPU runs this module's instructions (AVX2 and FMA; AVX2 implies AVX).
 pub fn available() -> bool {
     is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma")

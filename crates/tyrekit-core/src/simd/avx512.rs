@@ -52,6 +52,8 @@ use std::arch::x86_64::{
 };
 use std::ops::{Add, Div, Mul, Neg, Not, Sub};
 
+lanes_of_the_equations!();
+
 /// Whether the CPU runs this module's instructions (AVX-512F and AVX-512DQ).
 pub fn available() -> bool {
     is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512dq")

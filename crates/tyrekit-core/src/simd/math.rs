@@ -18,6 +18,12 @@ use super::Lanes;
 use crate::simd::MAGIC;
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, FRAC_PI_4, FRAC_PI_8, LOG2_E};
 
+/// sqrt(x^2 + y^2), as written: the lanes' arguments (speeds) are far from overflow.
+#[inline(always)]
+pub fn hypot(x: Lanes, y: Lanes) -> Lanes {
+    (x * x + y * y).sqrt()
+}
+
 /// Largest |x| that sin, cos and tan reduce themselves (docs/simd.md#accuracy).
 pub const TRIG_MAX: f64 = 1048576.0;
 

@@ -117,11 +117,42 @@ macro_rules! register_lanes_common {
     )*};
 }
 
+/// What the equations take of each register or array implementation of the lanes besides the types' methods
+/// (docs/simd.md#design): whether to overlap independent chains, and the prelude they import.
+macro_rules! lanes_of_the_equations {
+    () => {
+        /// Whether chains of the equations that do not depend on each other are worth evaluating side by side
+        /// (bundles of lanes, blocks of the MF 6.2 scan; docs/simd.md#bundles): yes, for the CPU overlaps their
+        /// dependent steps.
+        pub const OVERLAP: bool = true;
+
+        /// What the equations import of this implementation.
+        pub mod prelude {
+            pub use super::{Lanes, Mask};
+        }
+
+        lanes_of_the_equations!(@assign AddAssign add_assign Add +, SubAssign sub_assign Sub -, MulAssign mul_assign Mul *);
+    };
+    (@assign $($trait:ident $method:ident $binary:ident $op:tt),*) => {$(
+        /// The compound assignment of the operator, as f64 has it.
+        impl<T> std::ops::$trait<T> for Lanes
+        where
+            Lanes: std::ops::$binary<T, Output = Lanes>,
+        {
+            #[inline(always)]
+            fn $method(&mut self, o: T) {
+                *self = *self $op o;
+            }
+        }
+    )*};
+}
+
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod avx2;
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod avx512;
 pub mod portable;
+pub(crate) mod scalar;
 
 /// 1.5 * 2^52: (x + MAGIC) - MAGIC rounds x to the nearest integer (ties to even) for |x| < 2^51, and the low bits
 /// of x + MAGIC hold that integer.

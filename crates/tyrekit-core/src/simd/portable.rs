@@ -38,6 +38,8 @@ mod tests;
 use super::{MAGIC, W};
 use std::ops::{Add, Div, Mul, Neg, Not, Sub};
 
+lanes_of_the_equations!();
+
 /// `[$e, ...]` with `$i` bound to each lane index in turn, written out: straight-line code that LLVM's SLP
 /// vectoriser turns into vector instructions, without the thousands of eight-step loops that loop passes would
 /// otherwise analyse one by one before unrolling them (docs/simd.md#design).

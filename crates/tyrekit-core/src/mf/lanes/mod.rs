@@ -1,13 +1,13 @@
-//! The batch kernel (docs/simd.md): [`W`] operating points at a time through the equations of `equations`, the
-//! scalar model over lanes, in the order of `Model::evaluate`.
+//! The batch kernel (docs/simd.md): [`W`] operating points at a time through the equations of `mf/equations.rs`
+//! and the chain of `mf/chain.rs`, the source `Model::evaluate` compiles over one f64, compiled over lanes.
 //!
 //! It evaluates every formulation and option set; [`runs_here`] says whether the CPU runs it
 //! (docs/simd.md#coverage), and the batch entries take the scalar path where it does not. The entries
 //! [`evaluate_rows`] (every output, a row per point) and [`evaluate_columns`] (the outputs asked for, a column
 //! each, working out only what they need) pick the widest vector extension of the CPU once per call
-//! (docs/simd.md#dispatch). The chunk loop (`kernel.rs`) and the
-//! equations (`equations.rs`) are one source compiled in three backend modules, one for each implementation of
-//! the lanes in `crate::simd`.
+//! (docs/simd.md#dispatch). The chunk loop (`kernel.rs`), the chain and the
+//! equations are one source compiled in three backend modules, one for each implementation of the lanes in
+//! `crate::simd`.
 
 #[cfg(test)]
 mod tests;

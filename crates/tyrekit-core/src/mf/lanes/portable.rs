@@ -6,7 +6,13 @@ use crate::simd::portable as simd;
     clippy::duplicate_mod,
     reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
 )]
-#[path = "equations.rs"]
+#[path = "../chain.rs"]
+mod chain;
+#[allow(
+    clippy::duplicate_mod,
+    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
+)]
+#[path = "../equations.rs"]
 mod equations;
 #[allow(
     clippy::duplicate_mod,

@@ -3,7 +3,6 @@
 //! points, for every option set (turn slip included), on the property files of the reference tests and real ones.
 
 use super::super::point::Needs;
-use super::super::tests::every_combination;
 use super::super::variant::{Formulation, SlipAngleInput};
 use super::super::{BatchInput, Input, Model, Options, Outputs, N_OUTPUTS, OUTPUT_NAMES};
 use super::{evaluate_columns, evaluate_rows, Job, Store};
@@ -46,7 +45,7 @@ fn files() -> Vec<(&'static str, Params)> {
 /// Every option set of a formulation: both variants, both input forms, limits on and off, turn slip on and off,
 /// every ply-steer and conicity form (MF 6.1).
 fn every_option_set() -> Vec<Options> {
-    every_combination()
+    Options::every_combination()
         .into_iter()
         .filter(|opts| opts.formulation == Formulation::Mf61)
         .collect()

@@ -1,25 +1,42 @@
-//! The equations of the scalar modules (`inputs`, `rolling_radius`, `longitudinal`, `lateral`, `aligning`,
-//! `overturning`, `rolling`, `vertical`, `contact_patch`, `carcass`) over [`Lanes`], line by line and in the
-//! same order of operations, so that each lane rounds as the scalar path does except in the transcendental
-//! functions (docs/simd.md#accuracy). Branches on a lane's value are masks and selects; branches on the model
-//! (`Forms`, `Options`) stay branches. The turn-slip factors zeta are lanes too, every one 1 without turn slip
-//! (docs/errata.md#zeta-off), where a product with them is exact.
+//! The equations of the Magic Formula model (Pacejka 2012, section 4.3, (4.E1)-(4.E78) with turn slip (4.75)-(4.106)
+//! and ply-steer and conicity (4.118)-(4.121)) and of the outputs MF-Tyre adds (docs/outputs.md), written once over
+//! the lanes of `super::simd` (docs/simd.md#design): one source, compiled over one f64 for `Model::evaluate`
+//! (`crate::simd::scalar`, `point`) and over the lanes of each vector implementation for the batch kernel
+//! (`lanes`). Branches on a point's value are masks and selects, what only some points need is behind
+//! `Mask::any`; branches on the model (`Forms`, `Options`) stay branches. The turn-slip factors zeta are values
+//! too, every one 1 without turn slip (docs/errata.md#zeta-off), where a product with them is exact. Over one f64
+//! every value is the f64 evaluation of the equation as written; over lanes each lane rounds alike except in the
+//! transcendental functions (docs/simd.md#accuracy).
 
-use super::simd::math::{self, acos, atan, cbrt, cos, exp, pow, sin, tan};
+use super::simd::math::{self, acos, atan, cbrt, cos, exp, hypot, pow, sin, tan};
+use super::simd::prelude::*;
 use super::simd::quads::math as quads_math;
-use super::simd::{bundle, pairs};
-use super::simd::{Lanes, Mask};
-use crate::mf::contact_patch::length_coefficients_52;
+use super::simd::{bundle, pairs, OVERLAP};
 use crate::mf::model::Model;
-use crate::mf::turn_slip::{EPS_R, MZ_PHI_INF_FLOOR};
 use crate::mf::variant::{CamberInput, SlipAngleInput};
-use crate::mf::vertical::RHO_AT_ZERO_LOAD;
-use crate::mf::{rolling_radius, vertical_62, EPS};
+use crate::mf::EPS;
+use crate::params::Params;
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, PI};
 
-/// The inputs of one chunk, every lane an operating point (finite numbers).
+/// epsilon_r of (4.98) and (4.104). MF-Tyre leaves it out and so divides 0 by 0 at phi_t = 0 and at zero load
+/// (docs/mfeval.md#turn-slip-guards); the guard of Pacejka (2012) keeps those points finite.
+const EPS_R: f64 = 1e-6;
+/// Floor of the spin moment M_z_phi_inf where MF-Tyre finds it negative (docs/mf-tyre-forms.md#spin-moment).
+const MZ_PHI_INF_FLOOR: f64 = 1e-6;
+/// Deflection reported at zero load, so that the secant stiffness is 0 (docs/inputs-and-limits.md#zero-load) [m].
+const RHO_AT_ZERO_LOAD: f64 = 1e-6;
+/// Tolerance of the effective-rolling-radius iteration [m] (docs/outputs.md#rolling-radius).
+const RE_TOL: f64 = 1e-9;
+/// Cap on that iteration; it converges in a handful of steps for any physical Q_V1.
+const RE_MAX_ITER: usize = 100;
+/// Steps of the downward scan for the MF 6.2 loaded radius (each a quarter of the linear deflection).
+const RL_SCAN_STEPS: usize = 400;
+/// Refinement steps of the MF 6.2 loaded radius (converges to rounding in far fewer).
+const RL_REFINE_STEPS: usize = 100;
+
+/// The inputs, a lane per operating point (finite numbers; units as in `Input`).
 #[derive(Debug, Clone, Copy)]
-pub(super) struct Inputs {
+pub(in crate::mf) struct Inputs {
     pub fz: Lanes,
     pub kappa: Lanes,
     pub alpha: Lanes,
@@ -30,30 +47,53 @@ pub(super) struct Inputs {
     pub omega: Option<Lanes>,
 }
 
-/// `inputs::Point` over lanes: the processed inputs and (4.E1)-(4.E8).
+/// The operating points after limit checks and low-speed processing, with the quantities of (4.E1)-(4.E8).
 #[derive(Debug, Clone, Copy)]
-pub(super) struct Point {
+pub(in crate::mf) struct Point {
+    /// Input load after lift-off, F_z^u = max(F_z, 0) [N]; used by R_e, contact patch and M_y.
     pub fz_raw: Lanes,
+    /// Load of the force equations: F_z^u, capped at FZMAX with limit checks [N].
     pub fz: Lanes,
+    /// Load of the moment peaks D_t, D_r and of the deflection: F_z, raised to FZMIN with limit checks
+    /// (0 at lift-off) [N] (docs/inputs-and-limits.md#loads).
     pub fz_floor: Lanes,
+    /// Longitudinal slip as input [-] (wheel speed estimate, M_y).
     pub kappa_in: Lanes,
+    /// Longitudinal slip after low-speed scaling, before clipping [-] (output 7).
     pub kappa_out: Lanes,
+    /// Longitudinal slip of the force equations [-].
     pub kappa: Lanes,
+    /// Inclination angle of the force equations [rad].
     pub gamma: Lanes,
+    /// Turn slip after processing [1/m].
     pub phit: Lanes,
+    /// Forward speed [m/s].
     pub vx: Lanes,
+    /// Inflation pressure of the equations [Pa].
     pub p: Lanes,
+    /// Low-speed factor w_s (docs/inputs-and-limits.md#low-speed); 1 above VXLOW or without limit checks.
     pub ws: Lanes,
+    /// tan(alpha) of the processed slip angle [-].
     pub tan_alpha: Lanes,
+    /// F'_zo (4.E1) [N].
     pub fz0_adapted: f64,
+    /// df_z (4.E2a) [-].
     pub dfz: Lanes,
+    /// dp_i (4.E2b) [-].
     pub dpi: Lanes,
+    /// alpha* (4.E3) [-].
     pub alpha_s: Lanes,
+    /// gamma* (4.E4) [-].
     pub gamma_s: Lanes,
+    /// The camber of the shifts (4.E27), (4.E28), (4.E47): gamma*, or gamma*_eff = sin(gamma + gamma_con) (4.119)
+    /// in the effective ply-steer and conicity formulation [-].
     pub gamma_shift: Lanes,
+    /// cos'alpha (4.E6) [-].
     pub cos_prime_alpha: Lanes,
+    /// lambda*_mux, lambda*_muy (4.E7).
     pub lmux_star: Lanes,
     pub lmuy_star: Lanes,
+    /// lambda'_mux, lambda'_muy (4.E8).
     pub lmux_prime: Lanes,
     pub lmuy_prime: Lanes,
 }
@@ -68,7 +108,7 @@ macro_rules! magic_formula {
     }};
 }
 
-/// The sine form D sin[C arctan{Bx - E(Bx - arctan Bx)}] of `curve::sine` (4.49).
+/// The sine form D sin[C arctan{Bx - E(Bx - arctan Bx)}] (4.49), as `curve::sine`.
 #[inline(always)]
 fn sine(b: Lanes, c: f64, d: Lanes, e: Lanes, x: Lanes) -> Lanes {
     d * magic_formula!(math::sin, b, c, e, x) // (4.49)
@@ -76,7 +116,7 @@ fn sine(b: Lanes, c: f64, d: Lanes, e: Lanes, x: Lanes) -> Lanes {
 
 /// The arguments of a [`sine`] form: B, C, D, E and x.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct Sine {
+pub(in crate::mf) struct Sine {
     b: Lanes,
     c: f64,
     d: Lanes,
@@ -95,7 +135,7 @@ impl Sine {
 /// The values of four [`Sine`] forms, as one bundle (docs/simd.md#bundles): each member's bits are those of
 /// [`Sine::value`].
 #[inline(always)]
-pub(super) fn sines(s: [&Sine; 4]) -> [Lanes; 4] {
+pub(in crate::mf) fn sines(s: [&Sine; 4]) -> [Lanes; 4] {
     let b = bundle::Lanes([s[0].b, s[1].b, s[2].b, s[3].b]);
     let c = bundle::Lanes([
         Lanes::splat(s[0].c),
@@ -109,21 +149,22 @@ pub(super) fn sines(s: [&Sine; 4]) -> [Lanes; 4] {
     (d * magic_formula!(quads_math::sin, b, c, e, x)).0 // (4.49)
 }
 
-/// cos[C arctan{Bx - E(Bx - arctan Bx)}], the cosine form of `curve::cosine` with D = 1 (4.58).
+/// cos[C arctan{Bx - E(Bx - arctan Bx)}], the cosine form (4.58) with D = 1, as `curve::cosine`.
 #[inline(always)]
 fn cosine_shape(b: Lanes, c: f64, e: Lanes, x: Lanes) -> Lanes {
     magic_formula!(math::cos, b, c, e, x) // (4.58)
 }
 
-/// cos(arctan x) = 1/sqrt(1 + x^2), `curve::cos_atan`.
+/// cos(arctan x) = 1/sqrt(1 + x^2): the factor of (4.E54), (4.E62), (4.E67) without two transcendentals, as
+/// `curve::cos_atan`.
 #[inline(always)]
 fn cos_atan(x: Lanes) -> Lanes {
     1.0 / (1.0 + x * x).sqrt()
 }
 
-/// The arguments of a weighting function of `curve::weighting`: B, C, E, the shift S_H and the slip x.
+/// The arguments of a weighting function (4.64), (4.66), (4.67): B, C, E, the shift S_H and the slip x.
 #[derive(Clone, Copy)]
-pub(super) struct Weighting {
+pub(in crate::mf) struct Weighting {
     b: Lanes,
     c: f64,
     e: Lanes,
@@ -131,15 +172,15 @@ pub(super) struct Weighting {
     x: Lanes,
 }
 
-/// The weighting function of `curve::weighting` (4.64), (4.66), (4.67).
+/// The weighting function (4.64), (4.66), (4.67), as `curve::weighting`.
 #[inline(always)]
-pub(super) fn weighting(w: &Weighting) -> Lanes {
+pub(in crate::mf) fn weighting(w: &Weighting) -> Lanes {
     cosine_shape(w.b, w.c, w.e, w.x + w.sh) / cosine_shape(w.b, w.c, w.e, w.sh) // (4.64), (4.66), (4.67)
 }
 
 /// [`weighting`] of `u` and of `v`, their four cosine forms as one bundle (docs/simd.md#bundles).
 #[inline(always)]
-pub(super) fn weightings(u: &Weighting, v: &Weighting) -> (Lanes, Lanes) {
+pub(in crate::mf) fn weightings(u: &Weighting, v: &Weighting) -> (Lanes, Lanes) {
     let b = bundle::Lanes([u.b, u.b, v.b, v.b]);
     let c = bundle::Lanes([
         Lanes::splat(u.c),
@@ -153,9 +194,9 @@ pub(super) fn weightings(u: &Weighting, v: &Weighting) -> (Lanes, Lanes) {
     (y[0] / y[1], y[2] / y[3]) // (4.64), (4.66), (4.67)
 }
 
-/// `inputs::prepare` (docs/inputs-and-limits.md#order), (4.E1)-(4.E8).
+/// Process the inputs (docs/inputs-and-limits.md#order) and work out (4.E1)-(4.E8).
 #[inline(always)]
-pub(super) fn prepare(m: &Model, x: &Inputs) -> Point {
+pub(in crate::mf) fn prepare(m: &Model, x: &Inputs) -> Point {
     let p = &m.p;
     let fz_raw = x.fz.max(0.0);
     let vx = x.vx;
@@ -171,7 +212,8 @@ pub(super) fn prepare(m: &Model, x: &Inputs) -> Point {
     if m.opts.limits {
         let turning = phit.ne(0.0);
         if turning.any() {
-            phit = turning.select(phit * cos(x.alpha), phit); // docs/inputs-and-limits.md#order
+            // MFeval's empirical turn-slip projection, docs/inputs-and-limits.md#order
+            phit = turning.select(phit * cos(x.alpha), phit);
         }
         let low = vx.abs().le(p.VXLOW);
         if low.any() {
@@ -209,15 +251,16 @@ pub(super) fn prepare(m: &Model, x: &Inputs) -> Point {
         .ply
         .map_or((0.0, 0.0), |e| (e.eq.alpha_ply, e.eq.gamma_con));
     let alpha_s = match m.opts.slip_angle {
-        SlipAngleInput::Angle => alpha + ply * vx.sgn(), // (4.118)
+        SlipAngleInput::Angle => alpha + ply * vx.sgn(), // ply-steer reverses with the rolling direction (4.118)
         SlipAngleInput::Tangent if m.forms.book_reverse => (tan_alpha + ply) * vx.sgn(), // (4.E3), (4.118)
-        SlipAngleInput::Tangent => tan_alpha * vx.sgn() + ply, // docs/mf-tyre-forms.md#reverse
+        // MF-Tyre's F_y0 sign change for V_x < 0 already reverses the ply-steer term (docs/mf-tyre-forms.md#reverse)
+        SlipAngleInput::Tangent => tan_alpha * vx.sgn() + ply,
     };
     let (gamma_s, gamma_shift) = match m.opts.camber {
         CamberInput::Angle => (gamma, gamma + con),
         CamberInput::Sine => (sin(gamma), sin(gamma + con)), // (4.E4), (4.119)
     };
-    // docs/errata.md#eq-4e3
+    // Slip and contact-centre velocities, ISO-W: V_sx = -kappa |V_x|, V_sy = tan(alpha) |V_x| (docs/errata.md#eq-4e3).
     let vsx = -kappa * vx.abs();
     let vsy = tan_alpha * vx.abs();
     let vs = (vsx * vsx + vsy * vsy).sqrt();
@@ -260,24 +303,28 @@ fn degressive(a_mu: f64, l: Lanes) -> Lanes {
     a_mu * l / (1.0 + (a_mu - 1.0) * l) // (4.E8)
 }
 
-/// The pressure-corrected vertical stiffness of `vertical::pressure_stiffness` [N/m].
+/// Vertical stiffness at nominal load corrected for pressure, C_z = VERTICAL_STIFFNESS (1 + PFZ1 dp_i) [N/m].
 #[inline(always)]
-pub(super) fn pressure_stiffness(m: &Model, pt: &Point) -> Lanes {
+pub(in crate::mf) fn pressure_stiffness(m: &Model, pt: &Point) -> Lanes {
     m.p.VERTICAL_STIFFNESS * (1.0 + m.p.PFZ1 * pt.dpi)
 }
 
-/// `rolling_radius::free_radius` [m].
+/// Free-spinning radius R_Omega = R_o (q_re0 + q_V1 (Omega R_o / V_o)^2) [m] (Besselink et al. 2010 eq. 1).
 #[inline(always)]
-fn free_radius(m: &Model, omega: Lanes) -> Lanes {
+pub(in crate::mf) fn free_radius(m: &Model, omega: Lanes) -> Lanes {
     let p = &m.p;
     let w = omega * p.UNLOADED_RADIUS / p.LONGVL;
     p.UNLOADED_RADIUS * (p.Q_RE0 + p.Q_V1 * w * w)
 }
 
-/// `rolling_radius::rolling_radius` (docs/outputs.md#rolling-radius): each lane iterates until its own R_e has
-/// converged, and stays put while the others go on, so that it takes the steps of the scalar path.
+/// Wheel spin rate and effective rolling radius (omega, R_e) [rad/s, m] (docs/outputs.md#rolling-radius).
+///
+/// With `omega` given, R_e is evaluated once; otherwise the rolling speed R_e omega = V_x + kappa |V_x| (from
+/// (4.E5) with V_sx = V_x - R_e omega) is iterated on R_e until R_e changes by less than [`RE_TOL`], converged for
+/// each point alone (docs/mfeval.md#omega-per-point): a lane that has converged stays put while the others go on.
+/// MFeval's (1 + kappa) V_x is the same for V_x >= 0 and wrong backwards (docs/mfeval.md#omega-backwards).
 #[inline(always)]
-pub(super) fn rolling_radius(
+pub(in crate::mf) fn rolling_radius(
     m: &Model,
     pt: &Point,
     cz: Lanes,
@@ -293,8 +340,8 @@ pub(super) fn rolling_radius(
     let mut re_prev = Lanes::splat(p.UNLOADED_RADIUS);
     let rolling_speed = (1.0 + pt.kappa_in * pt.vx.sgn()) * pt.vx;
     let mut w = rolling_speed / re;
-    for _ in 0..rolling_radius::RE_MAX_ITER {
-        let going = !(re_prev - re).abs().le(rolling_radius::RE_TOL);
+    for _ in 0..RE_MAX_ITER {
+        let going = !(re_prev - re).abs().le(RE_TOL);
         if !going.any() {
             break;
         }
@@ -305,9 +352,12 @@ pub(super) fn rolling_radius(
     (w, re)
 }
 
-/// `zeta::Zeta` over lanes: the factors zeta_0 ... zeta_8 with the spin quantities they are built from.
+/// The turn-slip factors zeta_0 ... zeta_8 that section 4.3.3 substitutes into (4.E9)-(4.E78), with the spin
+/// quantities they are built from. Without turn slip every zeta is 1 (text below 4.E6a, docs/errata.md#zeta-off).
+/// With it, [`spin`] works out the factors that depend on the spin alone before the forces, and [`spin_moment`]
+/// the two (zeta_7, zeta_8) that need the side force's mu_y and G_y_kappa.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct Zeta {
+pub(in crate::mf) struct Zeta {
     pub z0: Lanes,
     pub z1: Lanes,
     pub z2: Lanes,
@@ -316,13 +366,16 @@ pub(super) struct Zeta {
     pub z6: Lanes,
     pub z7: Lanes,
     pub z8: Lanes,
+    /// Side-force shift by spin S_Hy_phi (4.80) [-]; zeta_4 (4.84) follows from it in each F_y0 evaluation.
     pub s_hy_phi: Lanes,
+    /// Spin phi (4.76) [1/m].
     pub phi: Lanes,
+    /// Camber reduction factor epsilon_gamma (4.90) [-].
     pub eps_gamma: Lanes,
 }
 
 impl Zeta {
-    /// No spin: every zeta is 1 (`Zeta::NONE`).
+    /// No spin: every zeta is 1.
     #[inline(always)]
     pub fn none() -> Zeta {
         let one = Lanes::splat(1.0);
@@ -343,26 +396,26 @@ impl Zeta {
     }
 }
 
-/// `turn_slip::spin`: zeta_0 ... zeta_6 and S_Hy_phi at wheel speed `omega`, (4.75)-(4.91), (4.102), (4.105),
-/// (4.106) (zeta_7 = zeta_8 = 1 until [`spin_moment`]).
+/// The spin factors zeta_0 ... zeta_6 and S_Hy_phi at wheel speed `omega` [rad/s], (4.75)-(4.91), (4.102),
+/// (4.105), (4.106) (zeta_7 = zeta_8 = 1 until [`spin_moment`]).
 #[inline(always)]
-pub(super) fn spin(m: &Model, pt: &Point, omega: Lanes) -> Zeta {
+pub(in crate::mf) fn spin(m: &Model, pt: &Point, omega: Lanes) -> Zeta {
     let p = &m.p;
     let r0 = p.UNLOADED_RADIUS;
     let dfz = pt.dfz;
     let eps_gamma = p.PECP1 * (1.0 + p.PECP2 * dfz); // (4.90)
     let lateral_speed = pt.vx * pt.tan_alpha;
-    let vc = (pt.vx * pt.vx + lateral_speed * lateral_speed).sqrt();
+    let vc = hypot(pt.vx, lateral_speed);
     let vc_prime = if m.forms.book_spin_speed {
         vc + m.forms.eps_v // (4.E6a)
     } else {
-        // docs/mf-tyre-forms.md#spin-speed
+        // MF-Tyre below VXLOW (docs/mf-tyre-forms.md#spin-speed)
         pt.vx
             .abs()
             .lt(p.VXLOW)
             .select(p.VXLOW * pt.vx.sgn_plus(), vc)
     };
-    // (4.76) in ISO-W (docs/errata.md#eq-4-76)
+    // (4.76) in ISO-W: the book's z axis points down, so the spin changes sign (docs/errata.md#eq-4-76).
     let phi = -pt.phit - (1.0 - eps_gamma) * omega * sin(pt.gamma) / vc_prime;
     let r_phi = r0 * phi;
 
@@ -380,12 +433,13 @@ pub(super) fn spin(m: &Model, pt: &Point, omega: Lanes) -> Zeta {
     } else {
         p.PHYP4 // (4.87)
     };
-    let kya0 = cornering_stiffness(m, pt, Lanes::splat(0.0), z3); // docs/errata.md#eq-4-88
+    // K_y_alpha0 with zeta_3 (docs/errata.md#eq-4-88)
+    let kya0 = cornering_stiffness(m, pt, Lanes::splat(0.0), z3);
     let kya0_prime = kya0 + EPS * kya0.sgn_plus(); // (4.E39)
     let ky_r_phi0 = camber_stiffness(m, pt) / (1.0 - eps_gamma); // (4.89)
     let b_hy_phi = ky_r_phi0 / (c_hy_phi * d_hy_phi * kya0_prime); // (4.88)
     let s_hy_phi = d_hy_phi.eq(0.0).select(
-        0.0, // standing still (docs/mfeval.md#turn-slip-guards)
+        0.0, // standing still: the shift's amplitude is 0 (MF-Tyre divides by it, docs/mfeval.md#turn-slip-guards)
         sine(b_hy_phi, c_hy_phi, d_hy_phi, Lanes::splat(e_hy_phi), r_phi) * pt.vx.sgn(), // (4.80)
     );
     let one = Lanes::splat(1.0);
@@ -404,20 +458,25 @@ pub(super) fn spin(m: &Model, pt: &Point, omega: Lanes) -> Zeta {
     }
 }
 
-/// `turn_slip::spin_moment`: zeta_7 (4.104) and zeta_8 (4.92) from the spin moment, with mu_y of F_y0 (4.E23)
-/// and G_y_kappa (4.E59).
+/// Set zeta_7 (4.104) and zeta_8 (4.92) from the spin moment, with mu_y of F_y0 (4.E23) and G_y_kappa (4.E59).
 #[inline(always)]
-pub(super) fn spin_moment(m: &Model, pt: &Point, z: &mut Zeta, muy: Lanes, g_y_kappa: Lanes) {
+pub(in crate::mf) fn spin_moment(
+    m: &Model,
+    pt: &Point,
+    z: &mut Zeta,
+    muy: Lanes,
+    g_y_kappa: Lanes,
+) {
     let p = &m.p;
     let r0 = p.UNLOADED_RADIUS;
     let fz = pt.fz_floor;
     let forms = &m.forms;
     let mut mz_phi_inf = p.QCRP1 * r0 * fz * (fz / pt.fz0_adapted).sqrt() * p.LMP; // (4.95)
     if forms.book_spin_moment {
-        mz_phi_inf = mz_phi_inf * muy;
+        mz_phi_inf *= muy;
     } else {
-        // docs/mf-tyre-forms.md#spin-moment
-        mz_phi_inf = mz_phi_inf * muy.abs();
+        // MF-Tyre: |mu_y|, and a floor for a negative result (docs/mf-tyre-forms.md#spin-moment)
+        mz_phi_inf *= muy.abs();
         mz_phi_inf = mz_phi_inf.lt(0.0).select(MZ_PHI_INF_FLOOR, mz_phi_inf);
     }
     let c_dr_phi = p.QDRP1; // (4.96)
@@ -425,7 +484,8 @@ pub(super) fn spin_moment(m: &Model, pt: &Point, z: &mut Zeta, muy: Lanes, g_y_k
     let kz_gamma_r0 = fz
         * r0
         * (p.QDZ8 + p.QDZ9 * pt.dfz + (p.QDZ10 + p.QDZ11 * pt.dfz) * pt.gamma.abs())
-        * p.LKZC; // (4.99) as printed (docs/mfeval.md#kzgr0)
+        * p.LKZC; // (4.99) as printed: MFeval's form of it is a defect that makes M_z infinite at F_z = F_zo
+                  // (docs/mfeval.md#kzgr0)
     let denominator = c_dr_phi * d_dr_phi * (1.0 - z.eps_gamma);
     let b_dr_phi = kz_gamma_r0 / (denominator + EPS_R * denominator.sgn_plus()); // (4.98)
     let d_r_phi = if forms.book_spin_moment {
@@ -442,7 +502,7 @@ pub(super) fn spin_moment(m: &Model, pt: &Point, z: &mut Zeta, muy: Lanes, g_y_k
             r0 * z.phi,
         ) // (4.93)
     } else {
-        // docs/mf-tyre-forms.md#spin-moment
+        // MF-Tyre: turn slip, no E (docs/mf-tyre-forms.md#spin-moment)
         sine(
             b_dr_phi,
             c_dr_phi,
@@ -453,22 +513,26 @@ pub(super) fn spin_moment(m: &Model, pt: &Point, z: &mut Zeta, muy: Lanes, g_y_k
     };
     // (4.103)
     let mz_phi_90 = mz_phi_inf * FRAC_2_PI * atan(p.QCRP2 * r0 * pt.phit.abs()) * g_y_kappa;
-    // (4.104), the argument held within [-1, 1] (docs/mfeval.md#turn-slip-guards)
+    // (4.104); Pacejka (2012) asks the argument to stay below 1: held there (MF-Tyre goes complex,
+    // docs/mfeval.md#turn-slip-guards).
     let ratio = (mz_phi_90 / (d_r_phi.abs() + EPS_R)).clamp(-1.0, 1.0);
     z.z7 = FRAC_2_PI * acos(ratio);
     z.z8 = 1.0 + d_r_phi; // (4.92)
 }
 
-/// `longitudinal::PureLongitudinal` over lanes.
+/// Pure longitudinal slip results.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct PureLongitudinal {
+pub(in crate::mf) struct PureLongitudinal {
+    /// F_x0 (4.E9) [N].
     pub fx0: Lanes,
+    /// mu_x (4.E13) [-], 0 at zero load.
     pub mux: Lanes,
+    /// K_x_kappa (4.E15) [N].
     pub kxk: Lanes,
 }
 
 impl PureLongitudinal {
-    /// Not worked out.
+    /// Not worked out: the outputs asked for do not need it (docs/outputs.md#selection).
     pub const NAN: PureLongitudinal = PureLongitudinal {
         fx0: Lanes::NAN,
         mux: Lanes::NAN,
@@ -476,18 +540,18 @@ impl PureLongitudinal {
     };
 }
 
-/// F_x0 of `longitudinal::pure` up to its sine form: the form (4.E10)-(4.E16), (4.E9), and what the rest takes.
+/// F_x0 up to its sine form: the form (4.E10)-(4.E16) of (4.E9), and what the rest takes.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct LongitudinalCurve {
+pub(in crate::mf) struct LongitudinalCurve {
     pub curve: Sine,
     svx: Lanes,
     mux: Lanes,
     kxk: Lanes,
 }
 
-/// `longitudinal::pure` up to its sine form, (4.E10)-(4.E18).
+/// Pure longitudinal slip up to the sine form of F_x0, (4.E10)-(4.E18).
 #[inline(always)]
-pub(super) fn longitudinal_curve(m: &Model, pt: &Point, z: &Zeta) -> LongitudinalCurve {
+pub(in crate::mf) fn longitudinal_curve(m: &Model, pt: &Point, z: &Zeta) -> LongitudinalCurve {
     let p = &m.p;
     let (fz, dfz, dpi) = (pt.fz, pt.dfz, pt.dpi);
     let cx = p.PCX1 * p.LCX; // (4.E11)
@@ -511,7 +575,7 @@ pub(super) fn longitudinal_curve(m: &Model, pt: &Point, z: &Zeta) -> Longitudina
     let mut ex =
         (p.PEX1 + p.PEX2 * dfz + p.PEX3 * dfz * dfz) * (1.0 - p.PEX4 * kappa_x.sgn()) * p.LEX; // (4.E14)
     if m.opts.limits {
-        ex = ex.min(1.0); // (4.E14), docs/mf-tyre-forms.md#agree
+        ex = ex.min(1.0); // (<= 1) of (4.E14), enforced with limit checks (docs/mf-tyre-forms.md#agree)
     }
     LongitudinalCurve {
         curve: Sine {
@@ -527,9 +591,9 @@ pub(super) fn longitudinal_curve(m: &Model, pt: &Point, z: &Zeta) -> Longitudina
     }
 }
 
-/// `longitudinal::pure` from its curve `c` and the value `sine` of its sine form, (4.E9).
+/// Pure longitudinal slip from its curve `c` and the value `sine` of its sine form, (4.E9).
 #[inline(always)]
-pub(super) fn longitudinal_pure(
+pub(in crate::mf) fn longitudinal_pure(
     m: &Model,
     pt: &Point,
     c: &LongitudinalCurve,
@@ -537,7 +601,7 @@ pub(super) fn longitudinal_pure(
 ) -> PureLongitudinal {
     let mut fx0 = sine + c.svx; // (4.E9)
     if !m.forms.book_reverse {
-        fx0 = pt.vx.lt(0.0).select(-fx0, fx0); // docs/mf-tyre-forms.md#reverse
+        fx0 = pt.vx.lt(0.0).select(-fx0, fx0); // MF-Tyre backward running (docs/mf-tyre-forms.md#reverse)
     }
     PureLongitudinal {
         fx0,
@@ -546,14 +610,14 @@ pub(super) fn longitudinal_pure(
     }
 }
 
-/// `longitudinal::g_x_alpha`, (4.E51)-(4.E57).
+/// The weighting G_x_alpha of the longitudinal force under side slip, (4.E51)-(4.E57).
 #[inline(always)]
-pub(super) fn g_x_alpha(m: &Model, pt: &Point) -> Weighting {
+pub(in crate::mf) fn g_x_alpha(m: &Model, pt: &Point) -> Weighting {
     let p = &m.p;
     let c = p.RCX1; // (4.E55)
     let mut e = p.REX1 + p.REX2 * pt.dfz; // (4.E56)
     if m.opts.limits {
-        e = e.min(1.0); // (4.E56)
+        e = e.min(1.0); // (<= 1) of (4.E56)
     }
     let shxa = Lanes::splat(p.RHX1); // (4.E57)
     let b = (p.RBX1 + p.RBX3 * pt.gamma_s * pt.gamma_s) * cos_atan(p.RBX2 * pt.kappa) * p.LXAL; // (4.E54)
@@ -566,20 +630,25 @@ pub(super) fn g_x_alpha(m: &Model, pt: &Point) -> Weighting {
     } // (4.E51)-(4.E53)
 }
 
-/// `lateral::PureLateral` over lanes.
+/// Pure side-slip results at one gamma*.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct PureLateral {
+pub(in crate::mf) struct PureLateral {
+    /// F_y0 (4.E19) [N].
     pub fy0: Lanes,
+    /// mu_y (4.E23) [-], 0 at zero load.
     pub muy: Lanes,
+    /// K_y_alpha (4.E25) [N/rad].
     pub kya: Lanes,
+    /// B_y (4.E26), C_y (4.E21).
     pub by: Lanes,
     pub cy: f64,
+    /// S_Hy (4.E27) [-], S_Vy (4.E29) [N].
     pub shy: Lanes,
     pub svy: Lanes,
 }
 
 impl PureLateral {
-    /// Not worked out.
+    /// Not worked out: the outputs asked for do not need it (docs/outputs.md#selection).
     pub const NAN: PureLateral = PureLateral {
         fy0: Lanes::NAN,
         muy: Lanes::NAN,
@@ -591,7 +660,7 @@ impl PureLateral {
     };
 }
 
-/// The argument of the arctangent in `lateral::cornering_stiffness` at camber `gamma_s` (4.E25).
+/// The argument of the arctangent in the cornering stiffness at camber `gamma_s` (4.E25).
 #[inline(always)]
 fn cornering_load(m: &Model, pt: &Point, gamma_s: Lanes) -> Lanes {
     let p = &m.p;
@@ -599,8 +668,8 @@ fn cornering_load(m: &Model, pt: &Point, gamma_s: Lanes) -> Lanes {
     // (4.E25)
 }
 
-/// `lateral::cornering_stiffness` with the turn-slip reduction `zeta3` (4.79), (4.E25), from the value `sine` of
-/// its sin(p_Ky4 arctan(...)).
+/// The cornering stiffness K_y_alpha (4.E25) [N/rad] at camber `gamma_s` with the turn-slip reduction `zeta3`
+/// (4.79), from the value `sine` of its sin(p_Ky4 arctan(...)).
 #[inline(always)]
 fn cornering_stiffness_of(
     m: &Model,
@@ -619,9 +688,15 @@ fn cornering_stiffness_of(
         * p.LKY // (4.E25)
 }
 
-/// `lateral::cornering_stiffness` with the turn-slip reduction `zeta3` (4.79), (4.E25).
+/// The cornering stiffness K_y_alpha (4.E25) [N/rad] at camber `gamma_s` with the turn-slip reduction `zeta3`
+/// (4.79).
 #[inline(always)]
-pub(super) fn cornering_stiffness(m: &Model, pt: &Point, gamma_s: Lanes, zeta3: Lanes) -> Lanes {
+pub(in crate::mf) fn cornering_stiffness(
+    m: &Model,
+    pt: &Point,
+    gamma_s: Lanes,
+    zeta3: Lanes,
+) -> Lanes {
     let sine = sin(m.p.PKY4 * atan(cornering_load(m, pt, gamma_s))); // (4.E25)
     cornering_stiffness_of(m, pt, gamma_s, zeta3, sine)
 }
@@ -629,7 +704,7 @@ pub(super) fn cornering_stiffness(m: &Model, pt: &Point, gamma_s: Lanes, zeta3: 
 /// [`cornering_stiffness`] at the actual camber with `zeta3` and at gamma* = 0 with `zeta3_flat`, their sines of
 /// arctangents as one bundle (docs/simd.md#bundles).
 #[inline(always)]
-pub(super) fn cornering_stiffnesses(
+pub(in crate::mf) fn cornering_stiffnesses(
     m: &Model,
     pt: &Point,
     zeta3: Lanes,
@@ -647,11 +722,13 @@ pub(super) fn cornering_stiffnesses(
     )
 }
 
-/// `lateral::camber_stiffness`, (4.E30), or MF 5.2's from p_Hy3, p_Vy3, p_Vy4 (docs/outputs.md#mf52).
+/// The camber stiffness K_y_gamma0 (4.E30) [N/rad].
 #[inline(always)]
-fn camber_stiffness(m: &Model, pt: &Point) -> Lanes {
+pub(in crate::mf) fn camber_stiffness(m: &Model, pt: &Point) -> Lanes {
     let p = &m.p;
     if m.forms.shift_52 {
+        // MF 5.2 has no p_Ky6, p_Ky7: the camber stiffness follows from p_Hy3 and p_Vy3, p_Vy4 with a pressure-free
+        // K_y_alpha0 scaled by lambda_Kygamma, as MFeval evaluates it (docs/outputs.md#mf52).
         let kya0 = p.PKY1
             * pt.fz0_adapted
             * sin(p.PKY4 * atan(pt.fz / (p.PKY2 * pt.fz0_adapted)))
@@ -661,18 +738,19 @@ fn camber_stiffness(m: &Model, pt: &Point) -> Lanes {
     pt.fz * (p.PKY6 + p.PKY7 * pt.dfz) * (1.0 + p.PPY5 * pt.dpi) * p.LKYC // (4.E30)
 }
 
-/// F_y0 of `lateral::pure` up to its sine form: the form (4.E20)-(4.E26), (4.E19), and what the rest takes.
+/// F_y0 up to its sine form: the form (4.E20)-(4.E26) of (4.E19), and what the rest takes.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct LateralCurve {
+pub(in crate::mf) struct LateralCurve {
     pub curve: Sine,
     /// F_y0 less its sine form: S_Vy, and the other fields of [`PureLateral`].
-    rest: PureLateral,
+    pub rest: PureLateral,
 }
 
-/// `lateral::pure` up to its sine form, (4.E20)-(4.E30) (MF 5.2's S_Hy with `shift_52`), at the actual camber or
-/// with gamma* = 0 (`flat`), with the cornering stiffness `kya` there ([`cornering_stiffness`]).
+/// Pure side slip up to the sine form of F_y0, (4.E20)-(4.E30) (MF 5.2's S_Hy with `shift_52`), at the actual
+/// camber, or with gamma* = 0 (`flat`) for F'_y of (4.E74), with the cornering stiffness `kya` there
+/// ([`cornering_stiffness`]).
 #[inline(always)]
-pub(super) fn lateral_curve(
+pub(in crate::mf) fn lateral_curve(
     m: &Model,
     pt: &Point,
     flat: bool,
@@ -689,17 +767,19 @@ pub(super) fn lateral_curve(
     let g2 = gamma_s * gamma_s;
     let svyg = fz * (p.PVY3 + p.PVY4 * dfz) * gamma_shift * p.LKYC * pt.lmuy_prime * z.z2; // (4.E28), (4.119)
     let kya_prime = kya + EPS * kya.sgn_plus(); // (4.E39)
-    let zeta4 = 1.0 + z.s_hy_phi - (1.0 - z.z0) * svyg / kya_prime; // (4.84)
+    let zeta4 = 1.0 + z.s_hy_phi - (1.0 - z.z0) * svyg / kya_prime; // (4.84); 1 without turn slip (zeta_0 = 1)
     let camber_shift = if m.forms.shift_52 {
         p.PHY3 * gamma_shift * p.LKYC // MF 5.2 (docs/outputs.md#mf52)
     } else {
-        z.z0 * (camber_stiffness(m, pt) * gamma_shift - svyg) / kya_prime // (4.E27), docs/errata.md#eq-4e27
+        // (4.E27), zeta_0 on the fraction (docs/errata.md#eq-4e27)
+        z.z0 * (camber_stiffness(m, pt) * gamma_shift - svyg) / kya_prime
     };
+    // Effective ply-steer and conicity: the vertical shift moved back along the tangent at F_y = 0 (4.120), (4.121).
     let dsvy = match m.ply {
         Some(e) => fz * ((e.pvy1 + e.pvy2 * dfz) - (p.PVY3 + p.PVY4 * dfz) * e.eq.gamma_con),
         None => Lanes::splat(0.0),
-    }; // (4.120), (4.121)
-       // (4.E27), (4.81), (4.121), docs/inputs-and-limits.md#low-speed
+    };
+    // (4.E27), (4.81), (4.121); low-speed factor (docs/inputs-and-limits.md#low-speed)
     let shy =
         ((p.PHY1 + p.PHY2 * dfz) * p.LHY + camber_shift + zeta4 - 1.0 - dsvy / kya_prime) * pt.ws;
     let svy = (fz * (p.PVY1 + p.PVY2 * dfz) * p.LVY * pt.lmuy_prime * z.z2 + svyg + dsvy) * pt.ws; // (4.E29), (4.120)
@@ -714,7 +794,7 @@ pub(super) fn lateral_curve(
         * (1.0 + p.PEY5 * g2 - (p.PEY3 + p.PEY4 * gamma_s) * alpha_y.sgn_plus())
         * p.LEY; // (4.E24)
     if m.opts.limits {
-        ey = ey.min(1.0); // (4.E24)
+        ey = ey.min(1.0); // (<= 1) of (4.E24)
     }
     let by = kya / (cy * dy + EPS * dy.sgn_plus()); // (4.E26)
     LateralCurve {
@@ -737,9 +817,14 @@ pub(super) fn lateral_curve(
     }
 }
 
-/// `lateral::pure` from its curve `c` and the value `sine` of its sine form, (4.E19).
+/// Pure side slip from its curve `c` and the value `sine` of its sine form, (4.E19).
 #[inline(always)]
-pub(super) fn lateral_pure(m: &Model, pt: &Point, c: &LateralCurve, sine: Lanes) -> PureLateral {
+pub(in crate::mf) fn lateral_pure(
+    m: &Model,
+    pt: &Point,
+    c: &LateralCurve,
+    sine: Lanes,
+) -> PureLateral {
     let mut fy0 = sine + c.rest.svy; // (4.E19)
     if m.opts.slip_angle == SlipAngleInput::Tangent && !m.forms.book_reverse {
         fy0 = pt.vx.lt(0.0).select(-fy0, fy0); // docs/mf-tyre-forms.md#reverse
@@ -747,14 +832,14 @@ pub(super) fn lateral_pure(m: &Model, pt: &Point, c: &LateralCurve, sine: Lanes)
     PureLateral { fy0, ..c.rest }
 }
 
-/// `lateral::g_y_kappa`, (4.E59)-(4.E65).
+/// The weighting G_y_kappa of the side force under longitudinal slip at camber `gamma_s`, (4.E59)-(4.E65).
 #[inline(always)]
-pub(super) fn g_y_kappa(m: &Model, pt: &Point, gamma_s: Lanes) -> Weighting {
+pub(in crate::mf) fn g_y_kappa(m: &Model, pt: &Point, gamma_s: Lanes) -> Weighting {
     let p = &m.p;
     let c = p.RCY1; // (4.E63)
     let mut e = p.REY1 + p.REY2 * pt.dfz; // (4.E64)
     if m.opts.limits {
-        e = e.min(1.0); // (4.E64)
+        e = e.min(1.0); // (<= 1) of (4.E64)
     }
     let shyk = p.RHY1 + p.RHY2 * pt.dfz; // (4.E65)
     let b =
@@ -771,7 +856,7 @@ pub(super) fn g_y_kappa(m: &Model, pt: &Point, gamma_s: Lanes) -> Weighting {
 /// sin(r_Vy5 arctan(r_Vy6 kappa)) of (4.E66) as a [`Sine`] form: B = r_Vy6, C = r_Vy5, D = 1 and E = 0, whose
 /// products and differences with 1 and 0 are exact.
 #[inline(always)]
-pub(super) fn s_vy_kappa_curve(m: &Model, pt: &Point) -> Sine {
+pub(in crate::mf) fn s_vy_kappa_curve(m: &Model, pt: &Point) -> Sine {
     Sine {
         b: Lanes::splat(m.p.RVY6),
         c: m.p.RVY5,
@@ -781,9 +866,10 @@ pub(super) fn s_vy_kappa_curve(m: &Model, pt: &Point) -> Sine {
     }
 }
 
-/// `lateral::s_vy_kappa`, (4.E66), (4.E67), with `sine` the value of [`s_vy_kappa_curve`].
+/// The kappa-induced side force S_Vy_kappa (4.E66), (4.E67) [N], with `muy` of F_y0 (4.E23) and `sine` the value
+/// of [`s_vy_kappa_curve`].
 #[inline(always)]
-pub(super) fn s_vy_kappa(m: &Model, pt: &Point, muy: Lanes, z: &Zeta, sine: Lanes) -> Lanes {
+pub(in crate::mf) fn s_vy_kappa(m: &Model, pt: &Point, muy: Lanes, z: &Zeta, sine: Lanes) -> Lanes {
     let p = &m.p;
     let dvyk = muy
         * pt.fz
@@ -793,9 +879,10 @@ pub(super) fn s_vy_kappa(m: &Model, pt: &Point, muy: Lanes, z: &Zeta, sine: Lane
     dvyk * sine * p.LVYKA * pt.ws // (4.E66), docs/errata.md#eq-4e66
 }
 
-/// `aligning::Aligning` over lanes.
+/// Combined-slip aligning torque and its parts: M_z (4.E71) [N m], the pneumatic trail t (4.E73) [m] and the
+/// residual torque M_zr (4.E75) [N m].
 #[derive(Debug, Clone, Copy)]
-pub(super) struct Aligning {
+pub(in crate::mf) struct Aligning {
     pub mz: Lanes,
     pub t: Lanes,
     pub mzr: Lanes,
@@ -810,13 +897,14 @@ impl Aligning {
     };
 }
 
-/// `aligning::combined`, (4.E33)-(4.E47) and (4.E71)-(4.E78).
+/// M_z under combined slip, (4.E33)-(4.E47) and (4.E71)-(4.E78), from F_y0 at the actual camber (for B_r (4.E45)
+/// and S_Hf (4.E38)), F'_y of (4.E74), K_x_kappa (4.E15) and the combined-slip forces F_x (4.E50), F_y (4.E58).
 #[allow(
     clippy::too_many_arguments,
-    reason = "the quantities of the force chain the torque is built from, as in `aligning::combined`"
+    reason = "the quantities of the force chain the torque is built from"
 )]
 #[inline(always)]
-pub(super) fn aligning(
+pub(in crate::mf) fn aligning(
     m: &Model,
     pt: &Point,
     z: &Zeta,
@@ -857,7 +945,7 @@ pub(super) fn aligning(
     let mut et = (p.QEZ1 + p.QEZ2 * dfz + p.QEZ3 * dfz * dfz)
         * (1.0 + (p.QEZ4 + p.QEZ5 * gs) * FRAC_2_PI * atan(bt * ct * alpha_t)); // (4.E44)
     if m.opts.limits {
-        et = et.min(1.0); // (4.E44)
+        et = et.min(1.0); // (<= 1) of (4.E44)
     }
     let br = (p.QBZ9 * p.LKY / pt.lmuy_star + p.QBZ10 * fy0.by * fy0.cy) * z.z6; // (4.E45)
     let cr = z.z7; // (4.E46)
@@ -930,9 +1018,13 @@ fn alpha_eqs(alpha_t: Lanes, alpha_r: Lanes, kappa_term: Lanes) -> (Lanes, Lanes
     (t * alpha_t.sgn(), r * alpha_r.sgn())
 }
 
-/// `overturning::mx`, (4.E69), docs/mf-tyre-forms.md#mx.
+/// M_x (4.E69) [N m] from the combined side force `fy` [N].
+///
+/// MF-Tyre adds q_sx12 gamma|gamma| and R_o F_y (q_sx13 + q_sx14 |gamma|), and tapers the load below FZMIN
+/// (docs/mf-tyre-forms.md#mx); the book form is (4.E69) as printed with the square inside the arctan
+/// (docs/errata.md#eq-4e69). F_zo is the unscaled nominal load.
 #[inline(always)]
-pub(super) fn mx(m: &Model, pt: &Point, fy: Lanes) -> Lanes {
+pub(in crate::mf) fn mx(m: &Model, pt: &Point, fy: Lanes) -> Lanes {
     let p = &m.p;
     let book = m.forms.book_mx;
     let fz = if book {
@@ -954,14 +1046,18 @@ pub(super) fn mx(m: &Model, pt: &Point, fy: Lanes) -> Lanes {
     if book {
         return p.UNLOADED_RADIUS * fz * bracket * p.LMX; // (4.E69)
     }
-    bracket = bracket - p.QSX12 * g * g.abs();
+    bracket -= p.QSX12 * g * g.abs();
     p.UNLOADED_RADIUS * fz * p.LMX * bracket
         + p.UNLOADED_RADIUS * fy * p.LMX * (p.QSX13 + p.QSX14 * g.abs())
 }
 
-/// `rolling::my` of MF 6.1, (4.E70), docs/mf-tyre-forms.md#my.
+/// M_y (4.E70) [N m] from the combined longitudinal force `fx` [N]; negative for forward rolling in ISO-W.
+///
+/// Both variants use the leading factor F_zo R_o and the ISO-W minus sign (docs/errata.md#eq-4e70). MF-Tyre also
+/// takes the raw (unclipped) load with a quadratic taper below FZMIN, flips the sign for backward running and
+/// follows the wheel's rolling speed near wheel lock and at low speed (docs/mf-tyre-forms.md#my).
 #[inline(always)]
-pub(super) fn my(m: &Model, pt: &Point, fx: Lanes) -> Lanes {
+pub(in crate::mf) fn my(m: &Model, pt: &Point, fx: Lanes) -> Lanes {
     let p = &m.p;
     let fz0 = p.FNOMIN;
     let v = pt.vx / p.LONGVL;
@@ -1003,10 +1099,11 @@ pub(super) fn my(m: &Model, pt: &Point, fx: Lanes) -> Lanes {
     speed.eq(0.0).select(0.0, my)
 }
 
-/// `vertical::deflection`, the MF 6.1 load model (4.E68) inverted (docs/outputs.md#vertical-61): (rho_z, R_l,
-/// C_z).
+/// Deflection, loaded radius and secant vertical stiffness (rho_z, R_l, C_z) [m, m, N/m] by inverting (4.E68)
+/// for the MF 6.1 load model (docs/outputs.md#vertical-61). The book variant keeps the camber term q_Fz3 gamma^2
+/// of (4.E68) (docs/mf-tyre-forms.md#fz-camber).
 #[inline(always)]
-pub(super) fn deflection(
+pub(in crate::mf) fn deflection(
     m: &Model,
     pt: &Point,
     omega: Lanes,
@@ -1037,21 +1134,24 @@ pub(super) fn deflection(
     (rho, rl, target / rho)
 }
 
-/// What the MF 6.2 load model takes of a point besides the loaded radius (`vertical_62::load`).
+/// What the MF 6.2 load model takes of a point besides the loaded radius ([`load_62`]).
 #[derive(Clone, Copy)]
-struct Vertical62 {
-    r_omega: Lanes,
-    omega: Lanes,
-    fx: Lanes,
-    fy: Lanes,
+pub(in crate::mf) struct Vertical62 {
+    /// The free radius R_Omega at `omega` [m].
+    pub r_omega: Lanes,
+    /// Wheel spin rate [rad/s].
+    pub omega: Lanes,
+    /// Combined-slip forces F_x, F_y [N].
+    pub fx: Lanes,
+    pub fy: Lanes,
     /// |tan gamma|, the same at every loaded radius.
-    tan_gamma: Lanes,
+    pub tan_gamma: Lanes,
 }
 
-/// `vertical_62::load`: the MF 6.2 load F_z(R_l) and deflection rho_z at loaded radius `rl`
-/// (docs/outputs.md#vertical-62).
+/// The MF 6.2 load F_z(R_l) and deflection rho_z at loaded radius `rl` (TNO MF-Tyre/MF-Swift 6.2 equation manual
+/// via MFeval; docs/outputs.md#vertical-62).
 #[inline(always)]
-fn load_62(m: &Model, pt: &Point, v: &Vertical62, rl: Lanes) -> (Lanes, Lanes) {
+pub(in crate::mf) fn load_62(m: &Model, pt: &Point, v: &Vertical62, rl: Lanes) -> (Lanes, Lanes) {
     let p = &m.p;
     let r0 = p.UNLOADED_RADIUS;
     let fz0 = p.FNOMIN;
@@ -1066,7 +1166,7 @@ fn load_62(m: &Model, pt: &Point, v: &Vertical62, rl: Lanes) -> (Lanes, Lanes) {
     let camber_lift = g
         .eq(0.0)
         .or(reach.eq(0.0))
-        .select(0.0, lift * lift * (tread_width / 8.0) * v.tan_gamma); // the 0/0 at zero camber
+        .select(0.0, lift * lift * (tread_width / 8.0) * v.tan_gamma); // the 0/0 of the manual's form at zero camber
     let rho = (rho_free + camber_lift - p.Q_CAM3 * rho_free * g.abs()).max(0.0);
     let x = rho / r0;
     let lateral = pow(x, p.Q_FCY2) * p.Q_FCY * (v.fy - s_fy_gamma) / fz0;
@@ -1078,15 +1178,18 @@ fn load_62(m: &Model, pt: &Point, v: &Vertical62, rl: Lanes) -> (Lanes, Lanes) {
     (none.select(0.0, fz), none.select(0.0, rho))
 }
 
-/// Steps of the MF 6.2 loaded radius's downward scan evaluated together.
-const SCAN_BLOCK: usize = 4;
+/// Steps of the MF 6.2 loaded radius's downward scan evaluated together: four over lanes, one for one point
+/// ([`OVERLAP`]).
+const SCAN_BLOCK: usize = if OVERLAP { 4 } else { 1 };
 
-/// `vertical_62::loaded_radius`, the MF 6.2 vertical model (docs/outputs.md#vertical-62): (rho_z, R_l, C_z), R_l
-/// the physical root of F_z(R_l) = F_z. Each lane scans down from R_Omega to a sign change and refines its bracket
-/// (Illinois regula falsi) until its own stopping rule holds, and stays put while the others go on, so that it
-/// takes the steps of the scalar path.
+/// Deflection, loaded radius and secant vertical stiffness (rho_z, R_l, C_z) [m, m, N/m] of the MF 6.2 vertical
+/// model (docs/outputs.md#vertical-62): R_l is the physical root of F_z(R_l) = F_z, the largest R_l below the free
+/// radius, found by stepping down from R_Omega to a sign change and refining within that bracket (Illinois regula
+/// falsi). Each lane stops where its own stopping rule holds and stays put while the others go on, so that it
+/// takes the steps one point alone takes. MFeval's Nelder-Mead search stops at 5e-7 m and can land on the spurious
+/// branch above R_Omega (docs/mfeval.md#mf62-root).
 #[inline(always)]
-pub(super) fn loaded_radius_62(
+pub(in crate::mf) fn loaded_radius_62(
     m: &Model,
     pt: &Point,
     omega: Lanes,
@@ -1106,16 +1209,16 @@ pub(super) fn loaded_radius_62(
     let (mut hi, mut g_hi) = (v.r_omega, f_omega - target);
     // docs/inputs-and-limits.md#zero-load
     let zero = target.eq(0.0);
-    // Camber alone already deflects the tyre beyond the target at R_Omega (or the model is degenerate)
+    // Camber alone already deflects the tyre beyond the target at R_Omega (or the model is degenerate).
     let at_r_omega = !g_hi.lt(0.0).and(step.gt(0.0));
     let (mut lo, mut g_lo) = (hi, g_hi);
     let mut scanning = !zero.or(at_r_omega);
     let searching = scanning;
     // The scan takes SCAN_BLOCK steps at a time: their loads do not depend on each other, so the CPU overlaps
     // them, where one step after another waits for each (docs/outputs.md#vertical-62). Each lane then takes
-    // them in order and stops where the scalar path stops, so that the bracket is the scalar path's.
+    // them in order and stops where one point alone stops, so that the bracket is that point's.
     let mut steps = 0;
-    while steps < vertical_62::RL_SCAN_STEPS && scanning.any() {
+    while steps < RL_SCAN_STEPS && scanning.any() {
         let mut next = [hi; SCAN_BLOCK];
         let mut at = hi;
         for point in &mut next {
@@ -1127,7 +1230,7 @@ pub(super) fn loaded_radius_62(
             *g = load_62(m, pt, &v, point).0 - target;
         }
         for (&point, &g) in next.iter().zip(&excess) {
-            if steps == vertical_62::RL_SCAN_STEPS {
+            if steps == RL_SCAN_STEPS {
                 break;
             }
             lo = scanning.select(point, lo);
@@ -1142,7 +1245,10 @@ pub(super) fn loaded_radius_62(
     let reached = g_lo.ge(0.0);
     let mut refining = searching.and(reached);
     let mut side = Lanes::splat(0.0);
-    for _ in 0..vertical_62::RL_REFINE_STEPS {
+    // Illinois regula falsi on [lo, hi], g(lo) >= 0 > g(hi), until the bracket is a few ulps wide; a secant point
+    // that rounds onto an end (that end's residual all but zero) becomes a point 2 ulps inside it, not the
+    // midpoint (docs/outputs.md#vertical-62).
+    for _ in 0..RL_REFINE_STEPS {
         refining = refining.and(!(hi - lo).le(4.0 * f64::EPSILON * hi));
         if !refining.any() {
             break;
@@ -1170,7 +1276,7 @@ pub(super) fn loaded_radius_62(
     let closer = (f_lo - target).abs().le((f_hi - target).abs());
     let rl = closer.select(lo, hi);
     let rho = closer.select(rho_lo, rho_hi);
-    // no load as high as the target above the rim: not a tyre state
+    // No load as high as the target above the rim: not a tyre state.
     let (rho, rl) = (reached.select(rho, f64::NAN), reached.select(rl, f64::NAN));
     let rho = at_r_omega.select(rho_omega, rho);
     let rl = at_r_omega.select(v.r_omega, rl);
@@ -1182,9 +1288,9 @@ pub(super) fn loaded_radius_62(
     )
 }
 
-/// `contact_patch::contact_patch` (docs/outputs.md#contact-patch): (2a, 2b).
+/// Contact patch length and width (2a, 2b) [m] (docs/outputs.md#contact-patch).
 #[inline(always)]
-pub(super) fn contact_patch(m: &Model, pt: &Point, cz: Lanes) -> (Lanes, Lanes) {
+pub(in crate::mf) fn contact_patch(m: &Model, pt: &Point, cz: Lanes) -> (Lanes, Lanes) {
     let p = &m.p;
     let r0 = p.UNLOADED_RADIUS;
     let bottom = r0 - p.RIM_RADIUS - p.BOTTOM_OFFST;
@@ -1205,9 +1311,10 @@ pub(super) fn contact_patch(m: &Model, pt: &Point, cz: Lanes) -> (Lanes, Lanes) 
     (2.0 * a, 2.0 * b)
 }
 
-/// `carcass::stiffness` (docs/outputs.md#carcass): (C_x, C_y).
+/// Longitudinal and lateral carcass stiffness (C_x, C_y) [N/m] (Besselink et al. 2010 eqs. 17-18,
+/// docs/outputs.md#carcass).
 #[inline(always)]
-pub(super) fn carcass_stiffness(m: &Model, pt: &Point) -> (Lanes, Lanes) {
+pub(in crate::mf) fn carcass_stiffness(m: &Model, pt: &Point) -> (Lanes, Lanes) {
     let p = &m.p;
     let (dfz, dpi) = (pt.dfz, pt.dpi);
     let cx = p.LONGITUDINAL_STIFFNESS
@@ -1218,10 +1325,10 @@ pub(super) fn carcass_stiffness(m: &Model, pt: &Point) -> (Lanes, Lanes) {
     (cx, cy)
 }
 
-/// `carcass::relaxation_lengths` (docs/outputs.md#relaxation): (sigma_x, sigma_y) from the slip and carcass
-/// stiffnesses, or from PTX1..3, PTY1..2 for MF 5.2.
+/// Longitudinal and lateral relaxation lengths (sigma_x, sigma_y) [m] (docs/outputs.md#relaxation): from the slip
+/// and carcass stiffnesses for MF 6.x (Besselink et al. 2010 eq. 19), from PTX1..3, PTY1..2 for MF 5.2.
 #[inline(always)]
-pub(super) fn relaxation_lengths(
+pub(in crate::mf) fn relaxation_lengths(
     m: &Model,
     pt: &Point,
     kxk: Lanes,
@@ -1247,6 +1354,18 @@ pub(super) fn relaxation_lengths(
 
 /// Whether every lane of `pt` has gamma* = 0 and a zero camber shift, where F_y0 at gamma* = 0 is F_y0.
 #[inline(always)]
-pub(super) fn upright(pt: &Point) -> Mask {
+pub(in crate::mf) fn upright(pt: &Point) -> Mask {
     pt.gamma_s.eq(0.0).and(pt.gamma_shift.eq(0.0))
+}
+
+/// MF 5.2's contact length coefficients (Q_A1, Q_A2) of `p`; for a file without them, MF-Tyre's empirical fit
+/// (docs/outputs.md#contact-patch).
+fn length_coefficients_52(p: &Params) -> (f64, f64) {
+    if p.Q_A1 == 0.0 && p.Q_A2 == 0.0 {
+        let y = (p.UNLOADED_RADIUS * p.VERTICAL_STIFFNESS / p.FNOMIN).log10();
+        let q_a1 = -0.0388 * y.powi(3) + 0.2509 * y * y - 0.6283 * y + 0.6279;
+        (q_a1, 1.693 * q_a1 * q_a1)
+    } else {
+        (p.Q_A1, p.Q_A2)
+    }
 }
