@@ -11,6 +11,10 @@ mod model;
 pub mod options;
 mod outputs;
 pub mod ply_conicity;
+#[allow(
+    clippy::duplicate_mod,
+    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
+)]
 mod point;
 #[cfg(test)]
 mod tests;

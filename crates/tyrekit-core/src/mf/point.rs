@@ -8,16 +8,8 @@ use super::variant::Options;
 use super::{Input, Output, Outputs};
 use crate::params::Params;
 use crate::simd::scalar as simd;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
 #[path = "chain.rs"]
 mod chain;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
 #[path = "equations.rs"]
 pub(super) mod equations;
 use equations::Inputs;

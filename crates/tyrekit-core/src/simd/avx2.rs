@@ -9,38 +9,6 @@
 //! counterpart does (`mul_add` as `f64::mul_add`); `frexp` and `scale`, one instruction each in AVX-512, are the
 //! integer forms of `simd::portable`, so the bits are those of the other lanes.
 
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "bundle.rs"]
-pub mod bundle;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "math.rs"]
-pub mod math;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "pairs.rs"]
-pub mod pairs;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "quads.rs"]
-pub mod quads;
-#[cfg(test)]
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "tests.rs"]
-mod tests;
-
 use super::{MAGIC, W};
 use std::arch::x86_64::{
     __m256d, _mm256_add_pd, _mm256_and_pd, _mm256_and_si256, _mm256_andnot_pd, _mm256_blendv_pd,

@@ -8,38 +8,6 @@
 //! called from elsewhere it is a call of the intrinsic, correct but slow. Every operation rounds as its f64
 //! counterpart does (`mul_add` as `f64::mul_add`), so the bits are those of the portable lanes.
 
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "bundle.rs"]
-pub mod bundle;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "math.rs"]
-pub mod math;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "pairs.rs"]
-pub mod pairs;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "quads.rs"]
-pub mod quads;
-#[cfg(test)]
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "tests.rs"]
-mod tests;
-
 use super::W;
 use std::arch::x86_64::{
     __m512d, __mmask8, _mm512_abs_pd, _mm512_add_pd, _mm512_and_pd, _mm512_andnot_pd,

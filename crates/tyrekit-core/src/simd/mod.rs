@@ -117,10 +117,24 @@ macro_rules! register_lanes_common {
     )*};
 }
 
-/// What the equations take of each register or array implementation of the lanes besides the types' methods
-/// (docs/simd.md#design): whether to overlap independent chains, and the prelude they import.
+/// What each register or array implementation of the lanes has besides its own types and their methods
+/// (docs/simd.md#design): the sources compiled over it (bundles, the vector math, over lanes and bundles, and
+/// their tests), whether the equations overlap independent chains, the prelude they import and the compound
+/// assignments.
 macro_rules! lanes_of_the_equations {
     () => {
+        #[path = "bundle.rs"]
+        pub mod bundle;
+        #[path = "math.rs"]
+        pub mod math;
+        #[path = "pairs.rs"]
+        pub mod pairs;
+        #[path = "quads.rs"]
+        pub mod quads;
+        #[cfg(test)]
+        #[path = "tests.rs"]
+        mod tests;
+
         /// Whether chains of the equations that do not depend on each other are worth evaluating side by side
         /// (bundles of lanes, blocks of the MF 6.2 scan; docs/simd.md#bundles): yes, for the CPU overlaps their
         /// dependent steps.
@@ -147,10 +161,22 @@ macro_rules! lanes_of_the_equations {
     )*};
 }
 
+#[allow(
+    clippy::duplicate_mod,
+    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
+)]
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod avx2;
+#[allow(
+    clippy::duplicate_mod,
+    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
+)]
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod avx512;
+#[allow(
+    clippy::duplicate_mod,
+    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
+)]
 pub mod portable;
 pub(crate) mod scalar;
 

@@ -3,38 +3,6 @@
 //! CPUs without AVX2 or AVX-512, and for other architectures; docs/simd.md#dispatch). No
 //! operation rounds differently from its f64 counterpart (`mul_add` is `f64::mul_add`).
 
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "bundle.rs"]
-pub mod bundle;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "math.rs"]
-pub mod math;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "pairs.rs"]
-pub mod pairs;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "quads.rs"]
-pub mod quads;
-#[cfg(test)]
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "tests.rs"]
-mod tests;
-
 use super::{MAGIC, W};
 use std::ops::{Add, Div, Mul, Neg, Not, Sub};
 

@@ -2,22 +2,4 @@
 //! FMA (`super::run`).
 
 use crate::simd::avx2 as simd;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "../chain.rs"]
-mod chain;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "../equations.rs"]
-mod equations;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
-#[path = "kernel.rs"]
-mod kernel;
-pub(super) use kernel::chunks;
+kernel_over_simd!();

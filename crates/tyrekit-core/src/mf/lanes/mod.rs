@@ -18,10 +18,36 @@ use super::point::Needs;
 use super::{Outputs, N_OUTPUTS};
 use crate::simd::W;
 
+/// The kernel over the implementation of the lanes the module names `simd`: the chain, the equations and the chunk
+/// loop compiled over it (docs/simd.md#design), and the chunk loop's entry.
+macro_rules! kernel_over_simd {
+    () => {
+        #[path = "../chain.rs"]
+        mod chain;
+        #[path = "../equations.rs"]
+        mod equations;
+        #[path = "kernel.rs"]
+        mod kernel;
+        pub(super) use kernel::chunks;
+    };
+}
+
+#[allow(
+    clippy::duplicate_mod,
+    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
+)]
 #[cfg(target_arch = "x86_64")]
 mod avx2;
+#[allow(
+    clippy::duplicate_mod,
+    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
+)]
 #[cfg(target_arch = "x86_64")]
 mod avx512;
+#[allow(
+    clippy::duplicate_mod,
+    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
+)]
 mod portable;
 
 /// Whether the kernel runs here (docs/simd.md#coverage): where `f64::mul_add` is an instruction rather than libm's
