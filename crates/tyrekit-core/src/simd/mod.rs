@@ -12,6 +12,11 @@
 //! The three fuse the multiply-adds written as `mul_add` (docs/simd.md#fma) and round every other operation as
 //! f64 does, and `math` is one source compiled over each, so that all give the same bits.
 
+#![allow(
+    clippy::duplicate_mod,
+    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
+)]
+
 /// The operations that the two register implementations of the lanes (`avx512`, `avx2`) build alike from their
 /// primitives, written once: element maps, the comparisons (through the module's `compare!`), the signs, and the
 /// operators and conversion with an f64 (through `Lanes::splat` and the operators of two `Lanes`).
@@ -161,22 +166,10 @@ macro_rules! lanes_of_the_equations {
     )*};
 }
 
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod avx2;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod avx512;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
 pub mod portable;
 pub(crate) mod scalar;
 

@@ -9,6 +9,11 @@
 //! equations are one source compiled in three backend modules, one for each implementation of the lanes in
 //! `crate::simd`.
 
+#![allow(
+    clippy::duplicate_mod,
+    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
+)]
+
 #[cfg(test)]
 mod tests;
 
@@ -32,22 +37,10 @@ macro_rules! kernel_over_simd {
     };
 }
 
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
 #[cfg(target_arch = "x86_64")]
 mod avx2;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
 #[cfg(target_arch = "x86_64")]
 mod avx512;
-#[allow(
-    clippy::duplicate_mod,
-    reason = "one source compiled over each implementation of the lanes (docs/simd.md#design)"
-)]
 mod portable;
 
 /// Whether the kernel runs here (docs/simd.md#coverage): where `f64::mul_add` is an instruction rather than libm's
