@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
-from typing import Optional
+from typing import Dict, Optional
 
 import numpy as np
 import numpy.typing as npt
@@ -39,6 +40,29 @@ def run(*args: str, cwd: Optional[Path] = None, timeout: float = 120.0) -> subpr
     return subprocess.run(
         [sys.executable, "-m", "tyrekit", *args], capture_output=True, text=True, timeout=timeout, cwd=cwd
     )
+
+
+def clean_env() -> Dict[str, str]:
+    """This environment without PYTHONPATH, which could point a new environment at the source tree."""
+    return {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME")}
+
+
+def fresh_venv(path: Path) -> Path:
+    """A new virtual environment at ``path`` (of this Python, with its own pip); returns its ``bin`` directory."""
+    subprocess.run([sys.executable, "-m", "venv", str(path)], check=True, timeout=120)
+    return path / "bin"
+
+
+def pip_install(bin_dir: Path, *requirements: str, env: Dict[str, str]) -> None:
+    """``pip install`` into the environment of ``bin_dir``; fails the test with pip's output if it fails."""
+    installed = subprocess.run(
+        [str(bin_dir / "python"), "-m", "pip", "install", "--disable-pip-version-check", *requirements],
+        capture_output=True,
+        text=True,
+        timeout=900,
+        env=env,
+    )
+    assert installed.returncode == 0, installed.stdout + installed.stderr
 
 
 def readme_block(section: str, language: str = "") -> str:
