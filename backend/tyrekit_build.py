@@ -38,7 +38,7 @@ CRATES = {"tyrekit-capi": "tyrekit", "tyrekit-fmu": "tyrekit_fmu"}
 """The crates of the shared libraries, and the name of each one's library."""
 HEADER = ROOT / "crates" / "tyrekit-capi" / "include" / "tyrekit.h"
 NATIVE = ROOT / "python" / "tyrekit" / "native"
-"""Where the header and the libraries are staged for a wheel (git ignores the libraries, not the header)."""
+"""Where the header and the libraries are staged for a wheel (git ignores the directory)."""
 SHARED_SUFFIXES = (".so", ".dylib", ".dll")
 MANYLINUX_GLIBC = {"manylinux1": "2.5", "manylinux2010": "2.12", "manylinux2014": "2.17"}
 """The glibc of each legacy manylinux tag; ``manylinux_2_N`` says its own."""
