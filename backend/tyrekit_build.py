@@ -79,14 +79,14 @@ def build_of(config_settings: ConfigSettings) -> Build:
     parser.add_argument("--compatibility", "--manylinux", action="append", default=[])
     parser.add_argument("--target")
     known, _ = parser.parse_known_args(maturin.get_maturin_pep517_args(config_settings))
-    glibcs = [glibc for glibc in map(glibc_of, known.compatibility) if glibc is not None]
-    if len(glibcs) > 1:
-        fail(f"one manylinux tag at a time, not {known.compatibility}")
-    glibc = glibcs[0] if glibcs else None
+    manylinux = [tag for tag in known.compatibility if glibc_of(tag) is not None]
+    if len(manylinux) > 1:
+        fail(f"one manylinux tag at a time, not {manylinux}")
+    glibc = glibc_of(manylinux[0]) if manylinux else None
     if glibc is not None and not known.zig:
         fail(
-            f"a manylinux wheel ({known.compatibility[0]}) needs the C and FMU libraries linked against glibc "
-            f"{glibc} too: add --zig to maturin's arguments (docs/embedding.md#wheel)"
+            f"a manylinux wheel ({manylinux[0]}) needs the C and FMU libraries linked against glibc {glibc} too: "
+            "add --zig to maturin's arguments (docs/embedding.md#wheel)"
         )
     if known.zig and glibc is None:
         fail("--zig links for an older glibc: name it, e.g. --compatibility manylinux2014")
