@@ -3,7 +3,8 @@
 Every ``tyrekit`` line of the guide's code blocks runs in order in a fresh folder. Two changes, both said here:
 the pair is written at a tenth of its size (``--scale 0.1``, so that the fit takes seconds), and ``tyrekit
 studio``, which serves until Ctrl-C, is left to the browser tests (tests/test_studio_browser.py), which drive
-the same page. The install line (pip) is what ``scripts/test`` has already done.
+the same page. The install line (pip) is left out: ``scripts/test`` has installed the package already, editable, and
+tests/test_install.py checks that a plain ``pip install .`` carries the C and FMU libraries as well.
 """
 
 from __future__ import annotations
