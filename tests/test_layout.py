@@ -10,8 +10,14 @@ import pytest
 import tyrekit
 from tyrekit import fit
 
-REMOVED_MODULES = ["tyrekit.plot", "tyrekit.figures", "tyrekit.fit.data", "tyrekit.fit.report"]
-"""Old module paths, removed before any release (tyrekit.views.plot, tyrekit.views.key_figures, tyrekit.io,
+REMOVED_MODULES = [
+    "tyrekit.plot",
+    "tyrekit.figures",
+    "tyrekit.views.key_figures",
+    "tyrekit.fit.data",
+    "tyrekit.fit.report",
+]
+"""Old module paths, removed before any release (tyrekit.views.plot, tyrekit.key_figures, tyrekit.io,
 tyrekit.fit.quality and tyrekit.views.fit_report hold what they re-exported)."""
 
 

@@ -16,6 +16,7 @@ from tyrekit._core import FORCES, OUTPUT_NAMES, OUTPUT_UNITS, TirError
 from tyrekit.compat import MFEVAL_COLUMNS, mfeval
 from tyrekit.examples import example_tyre
 from tyrekit.io.tir import parse_tir, read_tir
+from tyrekit.key_figures import KeyFigures, key_figures
 from tyrekit.options import Options
 from tyrekit.result import SteadyState
 from tyrekit.tyre import (
@@ -28,7 +29,6 @@ from tyrekit.tyre import (
     mirrored_on,
     tyre_pull,
 )
-from tyrekit.views.key_figures import KeyFigures, key_figures
 
 try:
     __version__ = version("tyrekit")

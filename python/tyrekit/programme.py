@@ -34,7 +34,7 @@ from tyrekit.fit.settings import Conditioning, FitSettings
 from tyrekit.io.dataset import PathLike
 from tyrekit.io.text import read_text
 from tyrekit.io.tir import read_tir
-from tyrekit.views.key_figures import KeyFigures, key_figures
+from tyrekit.key_figures import KeyFigures, key_figures
 
 SUMMARY_KINDS = ("side-slip", "slip-ratio")
 """Kinds of sweep the summary has RMS and R^2 columns for (:func:`tyrekit.fit.condition.sweep_kinds`)."""
@@ -54,7 +54,7 @@ SUMMARY_FIGURES = (
     "rl",
     "cz",
 )
-"""Key figures of each fitted tyre at its nominal load (:class:`tyrekit.views.key_figures.KeyFigures`) in the
+"""Key figures of each fitted tyre at its nominal load (:class:`tyrekit.key_figures.KeyFigures`) in the
 summary."""
 STATUSES = ("fitted", "up to date", "failed")
 """What became of a tyre: fitted now; its ``.tir`` newer than its data and start, so only evaluated; failed."""

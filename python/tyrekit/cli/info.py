@@ -9,7 +9,7 @@ import numpy as np
 from tyrekit.checks import check
 from tyrekit.cli.common import Commands
 from tyrekit.io.tir import read_tir
-from tyrekit.views.key_figures import ALPHA_RANGE_DEG, KAPPA_RANGE, key_figures
+from tyrekit.key_figures import ALPHA_RANGE_DEG, KAPPA_RANGE, NO_PEAK, key_figures
 
 EPILOG = """\
 example:
@@ -67,9 +67,10 @@ def run(args: argparse.Namespace) -> int:
         f"  Kxk           {figures.kxk:.6g} N",
         f"  Kya           {figures.kya:.6g} N/rad ({figures.kya_per_deg:.6g} N/deg)",
         f"  peak mu_x     {figures.mux_peak:.4f} at kappa = {figures.kappa_at_mux_peak:.4f} "
-        f"(searched kappa {KAPPA_RANGE[0]:g}..{KAPPA_RANGE[1]:g}, alpha = 0)",
+        f"(searched kappa {KAPPA_RANGE[0]:g}..{KAPPA_RANGE[1]:g}, alpha = 0{_end(figures.mux_peak_inside)})",
         f"  peak mu_y     {figures.muy_peak:.4f} at alpha = {np.degrees(figures.alpha_at_muy_peak):.3f} deg "
-        f"(searched alpha {ALPHA_RANGE_DEG[0]:g}..{ALPHA_RANGE_DEG[1]:g} deg, kappa = 0)",
+        f"(searched alpha {ALPHA_RANGE_DEG[0]:g}..{ALPHA_RANGE_DEG[1]:g} deg, kappa = 0"
+        f"{_end(figures.muy_peak_inside)})",
         f"defaulted       {len(tyre.defaulted)}: {', '.join(tyre.defaulted) or '-'}",
         f"warnings        {len(tyre.warnings)}",
     ]
@@ -82,3 +83,8 @@ def run(args: argparse.Namespace) -> int:
     lines += [f"  {f}" for f in failures]
     print("\n".join(lines))
     return 0
+
+
+def _end(inside: bool) -> str:
+    """What ``tyrekit info`` adds to a peak's search: nothing, or that the largest value is at its end."""
+    return "" if inside else f"; {NO_PEAK}"

@@ -36,7 +36,7 @@ import numpy.typing as npt
 
 from tyrekit.fit.condition import condition_groups, domain_mask, free_rolling, sweep_kinds
 from tyrekit.fit.offsets import overlap_offsets, remove, run_constants
-from tyrekit.fit.quality import FitReport, StageMetrics, WorstBlock, stage_metrics, summarise
+from tyrekit.fit.quality import FitReport, StageMetrics, WorstBlock, extrapolated_peaks, stage_metrics, summarise
 from tyrekit.fit.settings import Conditioning, FitError, FitSettings
 from tyrekit.fit.stages import (
     ALTERNATIVES,
@@ -401,6 +401,9 @@ def fit(
             )
         )
         summary, worst = assess(tyre, dataset, kappa_pure)
+        for sentence in extrapolated_peaks(tyre, dataset):
+            warnings.warn(sentence[0].upper() + sentence[1:], DataWarning, stacklevel=2)
+            notes.append(sentence)
         report = FitReport(
             metrics=metrics,
             stages=tuple(outcomes),

@@ -18,6 +18,11 @@ from tyrekit.fit.condition import levels_text, sweep_kinds
 from tyrekit.fit.offsets import Offset
 from tyrekit.io.dataset import Array, Dataset, Dropped, LevelSet, Mask, Refused
 from tyrekit.io.units import CHANNELS
+from tyrekit.key_figures import NO_PEAK, key_figures
+from tyrekit.tyre import Tyre
+
+DEG = 180.0 / math.pi
+"""Degrees a radian."""
 
 if TYPE_CHECKING:
     from tyrekit.fit.fitter import StageOutcome
@@ -30,6 +35,7 @@ __all__ = [
     "WorstBlock",
     "condition_label",
     "error_measures",
+    "extrapolated_peaks",
     "stage_metrics",
     "summarise",
 ]
@@ -82,6 +88,47 @@ def error_measures(model: Array, measured: Array) -> Tuple[float, float, float, 
     r2 = 1.0 - float(np.sum(residual**2)) / spread if spread > 0 else math.nan
     total = float(np.sum(np.abs(residual)) / np.sum(np.abs(d))) if np.any(d) else math.nan
     return rms, 100.0 * rms / peak if peak > 0 else math.nan, r2, total
+
+
+def extrapolated_peaks(tyre: Tyre, data: Dataset) -> List[str]:
+    """Where the fitted tyre's peak friction lies beyond what the data measured.
+
+    The peak of |F_x|/F_z over kappa (at alpha = 0) and of |F_y|/F_z over alpha (at kappa = 0), at the nominal load,
+    speed and pressure (:func:`tyrekit.key_figures`), is set by the data only if its slip lies within the slips the
+    data hold: outside them, the peak, and the curve beyond the data, are the Magic Formula's extrapolation of the
+    slope and curvature it was fitted to (a peak at an end of the search: the curve rises all the way).
+
+    Parameters
+    ----------
+    tyre : Tyre
+        The fitted tyre.
+    data : Dataset
+        The samples it was fitted to.
+
+    Returns
+    -------
+    list of str
+        One sentence per peak outside the data's slip range of a force the data measure (none if both lie inside).
+    """
+    figures = key_figures(tyre)
+    peaks = (
+        ("F_x", "fx", "kappa", figures.mux_peak, figures.kappa_at_mux_peak, figures.mux_peak_inside, 1.0, ""),
+        ("F_y", "fy", "alpha", figures.muy_peak, figures.alpha_at_muy_peak, figures.muy_peak_inside, DEG, " deg"),
+    )
+    found = []
+    for name, force, slip, mu, at, inside, scale, unit in peaks:
+        if force not in data or slip not in data:
+            continue
+        measured = data[slip][np.isfinite(data[slip]) & np.isfinite(data[force])]
+        if not measured.size or measured.min() <= at <= measured.max():
+            continue
+        where = f"{at * scale:.3g}{unit}" + ("" if inside else f", {NO_PEAK}")
+        found.append(
+            f"the fitted peak |{name}|/F_z = {mu:.3g} (F_z = FNOMIN, {slip} {where}) lies outside the measured "
+            f"{slip} {measured.min() * scale:.3g} .. {measured.max() * scale:.3g}{unit}: it and the curve beyond "
+            "the data are extrapolated"
+        )
+    return found
 
 
 def stage_metrics(

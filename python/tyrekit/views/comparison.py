@@ -18,8 +18,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.transforms import Bbox
 
+from tyrekit.key_figures import key_figures
 from tyrekit.tyre import Tyre
-from tyrekit.views.key_figures import key_figures
 from tyrekit.views.plot import (
     AXES_NOTE,
     DATASHEET_FONT_SIZE,

@@ -42,10 +42,10 @@ except ImportError as e:
         'tyrekit.views.plot needs matplotlib >= 3.6: python -m pip install "tyrekit[plot]" (or matplotlib)'
     ) from e
 
+from tyrekit.key_figures import KeyFigures, key_figures
 from tyrekit.options import OPTION_FIELDS, Options
 from tyrekit.result import SteadyState
 from tyrekit.tyre import Tyre
-from tyrekit.views.key_figures import KeyFigures, key_figures
 
 __all__ = [
     "AXES_NOTE",
@@ -905,6 +905,14 @@ DATASHEET_VIEWS = (
 """The views of the datasheet, row by row, three to a row."""
 
 
+def _peak_rows(quantity: str, mu: float, slip: str, at: float, unit: str, inside: bool) -> List[Tuple[str, float, str]]:
+    """The datasheet's rows of a peak: its |F|/F_z and its slip; a largest value at an end of the search
+    (:attr:`KeyFigures.mux_peak_inside`) is shown as the largest, with no peak."""
+    if inside:
+        return [(f"peak {quantity}", mu, "-"), (f"  at {slip}", at, unit)]
+    return [(f"largest {quantity}", mu, "-"), (f"  at {slip}, no peak", at, unit)]
+
+
 def key_figure_rows(figures: KeyFigures, tyre: Tyre) -> List[Tuple[str, float, str]]:
     """The datasheet's table of key figures.
 
@@ -927,10 +935,22 @@ def key_figure_rows(figures: KeyFigures, tyre: Tyre) -> List[Tuple[str, float, s
         (r"slip stiffness $K_{x\kappa}$", figures.kxk * 1e-3, "kN"),
         (r"cornering stiffness $K_{y\alpha}$", figures.kya_per_deg, "N/deg"),
         (r"camber stiffness $K_{y\gamma}$", figures.kyg_per_deg, "N/deg"),
-        (r"peak $|F_x|/F_z$ ($\alpha$ = 0)", figures.mux_peak, "-"),
-        (r"  at $\kappa$", figures.kappa_at_mux_peak, "-"),
-        (r"peak $|F_y|/F_z$ ($\kappa$ = 0)", figures.muy_peak, "-"),
-        (r"  at $\alpha$", figures.alpha_at_muy_peak * DEG, "deg"),
+        *_peak_rows(
+            r"$|F_x|/F_z$ ($\alpha$ = 0)",
+            figures.mux_peak,
+            r"$\kappa$",
+            figures.kappa_at_mux_peak,
+            "-",
+            figures.mux_peak_inside,
+        ),
+        *_peak_rows(
+            r"$|F_y|/F_z$ ($\kappa$ = 0)",
+            figures.muy_peak,
+            r"$\alpha$",
+            figures.alpha_at_muy_peak * DEG,
+            "deg",
+            figures.muy_peak_inside,
+        ),
         (r"relaxation length $\sigma_x$", figures.sigmax * 1e3, "mm"),
         (r"relaxation length $\sigma_y$", figures.sigmay * 1e3, "mm"),
         ("effective rolling radius $R_e$", figures.re * 1e3, "mm"),

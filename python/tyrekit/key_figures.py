@@ -1,4 +1,5 @@
-"""Key figures of a tyre at its nominal operating point, found by dense evaluation and a central difference."""
+"""Key figures of a tyre at its nominal operating point, found by dense evaluation and a central difference: the
+numbers of ``tyrekit info`` and the datasheet, and what the fitter checks its peaks against the data with."""
 
 from __future__ import annotations
 
@@ -15,6 +16,7 @@ __all__ = [
     "CAMBER_STEP",
     "KAPPA_RANGE",
     "KeyFigures",
+    "NO_PEAK",
     "SEARCH_POINTS",
     "key_figures",
 ]
@@ -23,6 +25,8 @@ KAPPA_RANGE = (-1.0, 1.0)
 """Longitudinal slip searched for the peak of |F_x|/F_z [-]."""
 ALPHA_RANGE_DEG = (-30.0, 30.0)
 """Slip angle searched for the peak of |F_y|/F_z [deg]."""
+NO_PEAK = "at the search's end: no peak within it"
+"""What a largest |F|/F_z at an end of the search is (:attr:`KeyFigures.mux_peak_inside`), as the views say it."""
 SEARCH_POINTS = 4001
 """Points of each dense sweep."""
 CAMBER_STEP = 1.0e-3
@@ -48,10 +52,15 @@ class KeyFigures:
     """Peak |F_x|/F_z over kappa in :data:`KAPPA_RANGE` at alpha = 0 [-] (NaN if not finite anywhere)."""
     kappa_at_mux_peak: float
     """Longitudinal slip at that peak [-]."""
+    mux_peak_inside: bool
+    """Whether that largest value lies inside :data:`KAPPA_RANGE`: False where it is at an end of the range, so that
+    F_x has no peak within it (``mux_peak`` is then the value at that end)."""
     muy_peak: float
     """Peak |F_y|/F_z over alpha in :data:`ALPHA_RANGE_DEG` at kappa = 0 [-] (NaN if not finite anywhere)."""
     alpha_at_muy_peak: float
     """Slip angle at that peak [rad]."""
+    muy_peak_inside: bool
+    """Whether that largest value lies inside :data:`ALPHA_RANGE_DEG`: False where it is at an end of the range."""
     kyg: float
     """Camber stiffness dF_y/dgamma at alpha = kappa = gamma = 0 [N/rad], central difference of +-CAMBER_STEP."""
     sigmax: float
@@ -76,14 +85,15 @@ class KeyFigures:
         return self.kyg * np.pi / 180.0
 
 
-def _peak(force: npt.NDArray[np.float64], fz: float, slip: npt.NDArray[np.float64]) -> Tuple[float, float]:
-    """Largest |force|/fz and the slip where it occurs; (NaN, NaN) if no value is finite."""
+def _peak(force: npt.NDArray[np.float64], fz: float, slip: npt.NDArray[np.float64]) -> Tuple[float, float, bool]:
+    """Largest |force|/fz, the slip where it occurs, and whether that is inside the sweep rather than at one of its
+    ends; (NaN, NaN, False) if no value is finite."""
     mu = np.abs(force) / fz
     finite = np.isfinite(mu)
     if not finite.any():
-        return float("nan"), float("nan")
+        return float("nan"), float("nan"), False
     i = int(np.argmax(np.where(finite, mu, -np.inf)))
-    return float(mu[i]), float(slip[i])
+    return float(mu[i]), float(slip[i]), 0 < i < len(slip) - 1
 
 
 def key_figures(tyre: Tyre) -> KeyFigures:
@@ -104,8 +114,8 @@ def key_figures(tyre: Tyre) -> KeyFigures:
     at_zero = tyre.steady_state(fz, vx=vx, p=p)
     kappa = np.linspace(*KAPPA_RANGE, SEARCH_POINTS)
     alpha = np.radians(np.linspace(*ALPHA_RANGE_DEG, SEARCH_POINTS))
-    mux, kappa_peak = _peak(tyre.steady_state(fz, kappa=kappa, vx=vx, p=p).fx, fz, kappa)
-    muy, alpha_peak = _peak(tyre.steady_state(fz, alpha=alpha, vx=vx, p=p).fy, fz, alpha)
+    mux, kappa_peak, mux_inside = _peak(tyre.steady_state(fz, kappa=kappa, vx=vx, p=p).fx, fz, kappa)
+    muy, alpha_peak, muy_inside = _peak(tyre.steady_state(fz, alpha=alpha, vx=vx, p=p).fy, fz, alpha)
     fy_cambered = tyre.steady_state(fz, gamma=[-CAMBER_STEP, CAMBER_STEP], vx=vx, p=p).fy
     return KeyFigures(
         fz=fz,
@@ -115,8 +125,10 @@ def key_figures(tyre: Tyre) -> KeyFigures:
         kya=float(at_zero.kya),
         mux_peak=mux,
         kappa_at_mux_peak=kappa_peak,
+        mux_peak_inside=mux_inside,
         muy_peak=muy,
         alpha_at_muy_peak=alpha_peak,
+        muy_peak_inside=muy_inside,
         kyg=float(fy_cambered[1] - fy_cambered[0]) / (2.0 * CAMBER_STEP),
         sigmax=float(at_zero.sigmax),
         sigmay=float(at_zero.sigmay),
