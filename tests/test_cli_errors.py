@@ -196,5 +196,6 @@ def test_a_bom_and_cp1252_are_read_not_refused(files: Dict[str, Path], tmp_path:
     cp1252.write_bytes(text.replace("tyre", "tyre at 25\N{DEGREE SIGN}C", 1).encode("cp1252"))
     result = run("fit", str(cp1252), "-o", str(tmp_path / "f.tir"), "--stages", "fy0", "--no-refine", "--no-condition")
     assert result.returncode == 0, result.stderr
-    warnings = [line for line in result.stderr.splitlines() if "warning" in line]
+    # (the fit of these made-up samples warns of its own peak too: only the reading of the file is asked about here)
+    warnings = [line for line in result.stderr.splitlines() if "warning" in line and str(cp1252) in line]
     assert warnings == [f"tyrekit: warning: {cp1252}:1: not UTF-8 (byte 0xb0); read as cp1252"]

@@ -68,7 +68,11 @@ def test_levels_refusals_and_slip(fitted) -> None:
     assert f"{files[0].name}: channel SL" not in result.stdout
     assert "kappa from SL" in result.stdout
     warned = [line for line in result.stderr.splitlines() if "warning" in line]
-    assert warned == ["tyrekit: warning: stage my (My, rolling resistance) not fitted: no my channel in the data"]
+    assert warned[0] == "tyrekit: warning: stage my (My, rolling resistance) not fitted: no my channel in the data"
+    # The generating tyre's F_y peaks at 12.3 deg at its FNOMIN, beyond the rig's +-9.75 deg: so does the fit's,
+    # and the fit says so (docs/fitting.md#extrapolated-peaks); its F_x peak lies inside the slips swept.
+    [peak] = warned[1:]
+    assert "|F_y|/F_z" in peak and "beyond" in peak and "measured alpha -9.75 .. 9.7" in peak, peak
     assert "stages: 8 of 9 fitted; not fitted: my" in result.stdout
     assert re.search(r"UNLOADED_RADIUS = 0\.203\d* m \(loaded radius extrapolated to zero load\)", result.stdout)
     assert "refine: done" in result.stderr and "iteration 1," not in result.stderr

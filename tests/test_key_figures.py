@@ -57,11 +57,30 @@ def test_a_peak_beyond_the_measured_slips_is_called_extrapolated(mf61: tyrekit.T
     assert extrapolated_peaks(mf61, wide) == []
     short = dataset(0.5 * abs(k.kappa_at_mux_peak), 0.5 * abs(math.degrees(k.alpha_at_muy_peak)), fz)
     fx_note, fy_note = extrapolated_peaks(mf61, short)
-    assert fx_note.startswith("the fitted peak |F_x|/F_z") and "outside the measured kappa" in fx_note
-    assert fy_note.startswith("the fitted peak |F_y|/F_z") and "outside the measured alpha" in fy_note
+    assert fx_note.startswith("the fitted peak |F_x|/F_z") and "the edge of the measured kappa" in fx_note
+    assert fy_note.startswith("the fitted peak |F_y|/F_z") and "the edge of the measured alpha" in fy_note
+
+
+def test_a_curve_still_rising_at_the_end_of_its_search_has_its_peak_beyond_the_data(mf61: tyrekit.Tyre) -> None:
     flat = without_a_longitudinal_peak(mf61)
-    [note] = extrapolated_peaks(flat, dataset(0.2, 30.0, fz))
-    assert NO_PEAK in note and ("kappa -1," in note or "kappa 1," in note)
+    [note] = extrapolated_peaks(flat, dataset(0.2, 30.0, flat.params["FNOMIN"]))
+    assert note.startswith("the fitted |F_x|/F_z still rises at the end of its search") and NO_PEAK in note
+
+
+def test_the_search_stays_within_the_files_slip_ranges(mf61: tyrekit.Tyre) -> None:
+    # Beyond KPUMIN .. KPUMAX the limit checks clip kappa: a flat stretch there is no peak (docs/inputs-and-limits.md).
+    k = tyrekit.key_figures(mf61)
+    p = mf61.params
+    assert k.kappa_searched == (max(KAPPA_RANGE[0], p["KPUMIN"]), min(KAPPA_RANGE[1], p["KPUMAX"]))
+    mf61.params.update(
+        {
+            "KPUMIN": 0.5 * k.kappa_at_mux_peak if k.kappa_at_mux_peak < 0 else -1.0,
+            "KPUMAX": 0.5 * k.kappa_at_mux_peak if k.kappa_at_mux_peak > 0 else 1.0,
+        }
+    )
+    clipped = tyrekit.key_figures(mf61)
+    assert not clipped.mux_peak_inside
+    assert clipped.kappa_at_mux_peak == pytest.approx(0.5 * k.kappa_at_mux_peak)
 
 
 def test_the_datasheet_says_where_a_curve_has_no_peak(mf61: tyrekit.Tyre) -> None:

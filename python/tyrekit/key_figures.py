@@ -22,9 +22,9 @@ __all__ = [
 ]
 
 KAPPA_RANGE = (-1.0, 1.0)
-"""Longitudinal slip searched for the peak of |F_x|/F_z [-]."""
+"""Longitudinal slip searched for the peak of |F_x|/F_z [-], within the file's KPUMIN .. KPUMAX."""
 ALPHA_RANGE_DEG = (-30.0, 30.0)
-"""Slip angle searched for the peak of |F_y|/F_z [deg]."""
+"""Slip angle searched for the peak of |F_y|/F_z [deg], within the file's ALPMIN .. ALPMAX."""
 NO_PEAK = "at the search's end: no peak within it"
 """What a largest |F|/F_z at an end of the search is (:attr:`KeyFigures.mux_peak_inside`), as the views say it."""
 SEARCH_POINTS = 4001
@@ -48,19 +48,24 @@ class KeyFigures:
     """Longitudinal slip stiffness K_x_kappa at kappa = 0 [N] (4.E15)."""
     kya: float
     """Cornering stiffness K_y_alpha at alpha = 0 [N/rad] (4.E25)."""
+    kappa_searched: Tuple[float, float]
+    """The longitudinal slips searched: :data:`KAPPA_RANGE` within the file's KPUMIN .. KPUMAX, where the model's
+    limit checks clip kappa (beyond them every slip gives the force at the limit) [-]."""
     mux_peak: float
-    """Peak |F_x|/F_z over kappa in :data:`KAPPA_RANGE` at alpha = 0 [-] (NaN if not finite anywhere)."""
+    """Peak |F_x|/F_z over ``kappa_searched`` at alpha = 0 [-] (NaN if not finite anywhere)."""
     kappa_at_mux_peak: float
     """Longitudinal slip at that peak [-]."""
     mux_peak_inside: bool
-    """Whether that largest value lies inside :data:`KAPPA_RANGE`: False where it is at an end of the range, so that
-    F_x has no peak within it (``mux_peak`` is then the value at that end)."""
+    """Whether that largest value lies inside ``kappa_searched``: False where it is at an end, so that F_x has no
+    peak within it (``mux_peak`` is then the value at that end)."""
+    alpha_searched: Tuple[float, float]
+    """The slip angles searched: :data:`ALPHA_RANGE_DEG` within the file's ALPMIN .. ALPMAX [rad]."""
     muy_peak: float
-    """Peak |F_y|/F_z over alpha in :data:`ALPHA_RANGE_DEG` at kappa = 0 [-] (NaN if not finite anywhere)."""
+    """Peak |F_y|/F_z over ``alpha_searched`` at kappa = 0 [-] (NaN if not finite anywhere)."""
     alpha_at_muy_peak: float
     """Slip angle at that peak [rad]."""
     muy_peak_inside: bool
-    """Whether that largest value lies inside :data:`ALPHA_RANGE_DEG`: False where it is at an end of the range."""
+    """Whether that largest value lies inside ``alpha_searched``: False where it is at an end."""
     kyg: float
     """Camber stiffness dF_y/dgamma at alpha = kappa = gamma = 0 [N/rad], central difference of +-CAMBER_STEP."""
     sigmax: float
@@ -97,7 +102,8 @@ def _peak(force: npt.NDArray[np.float64], fz: float, slip: npt.NDArray[np.float6
 
 
 def key_figures(tyre: Tyre) -> KeyFigures:
-    """Key figures of a tyre at its nominal load, speed and pressure (limits on).
+    """Key figures of a tyre at its nominal load, speed and pressure (limits on, the peaks searched within the
+    file's slip ranges).
 
     Parameters
     ----------
@@ -112,8 +118,11 @@ def key_figures(tyre: Tyre) -> KeyFigures:
     params = tyre.params
     fz, vx, p = params["FNOMIN"], params["LONGVL"], params["INFLPRES"]
     at_zero = tyre.steady_state(fz, vx=vx, p=p)
-    kappa = np.linspace(*KAPPA_RANGE, SEARCH_POINTS)
-    alpha = np.radians(np.linspace(*ALPHA_RANGE_DEG, SEARCH_POINTS))
+    kappa_searched = (max(KAPPA_RANGE[0], params["KPUMIN"]), min(KAPPA_RANGE[1], params["KPUMAX"]))
+    alpha_deg = np.radians(ALPHA_RANGE_DEG)
+    alpha_searched = (max(alpha_deg[0], params["ALPMIN"]), min(alpha_deg[1], params["ALPMAX"]))
+    kappa = np.linspace(*kappa_searched, SEARCH_POINTS)
+    alpha = np.linspace(*alpha_searched, SEARCH_POINTS)
     mux, kappa_peak, mux_inside = _peak(tyre.steady_state(fz, kappa=kappa, vx=vx, p=p).fx, fz, kappa)
     muy, alpha_peak, muy_inside = _peak(tyre.steady_state(fz, alpha=alpha, vx=vx, p=p).fy, fz, alpha)
     fy_cambered = tyre.steady_state(fz, gamma=[-CAMBER_STEP, CAMBER_STEP], vx=vx, p=p).fy
@@ -123,9 +132,11 @@ def key_figures(tyre: Tyre) -> KeyFigures:
         p=p,
         kxk=float(at_zero.kxk),
         kya=float(at_zero.kya),
+        kappa_searched=kappa_searched,
         mux_peak=mux,
         kappa_at_mux_peak=kappa_peak,
         mux_peak_inside=mux_inside,
+        alpha_searched=alpha_searched,
         muy_peak=muy,
         alpha_at_muy_peak=alpha_peak,
         muy_peak_inside=muy_inside,

@@ -9,7 +9,7 @@ import numpy as np
 from tyrekit.checks import check
 from tyrekit.cli.common import Commands
 from tyrekit.io.tir import read_tir
-from tyrekit.key_figures import ALPHA_RANGE_DEG, KAPPA_RANGE, NO_PEAK, key_figures
+from tyrekit.key_figures import NO_PEAK, key_figures
 
 EPILOG = """\
 example:
@@ -55,6 +55,7 @@ def run(args: argparse.Namespace) -> int:
     tyre = read_tir(args.tir)
     params = tyre.params
     figures = key_figures(tyre)
+    kappa, alpha = figures.kappa_searched, figures.alpha_searched
     lines = [
         f"file            {args.tir}",
         f"format          {tyre.format} (PROPERTY_FILE_FORMAT {tyre.text('PROPERTY_FILE_FORMAT')}, "
@@ -67,9 +68,9 @@ def run(args: argparse.Namespace) -> int:
         f"  Kxk           {figures.kxk:.6g} N",
         f"  Kya           {figures.kya:.6g} N/rad ({figures.kya_per_deg:.6g} N/deg)",
         f"  peak mu_x     {figures.mux_peak:.4f} at kappa = {figures.kappa_at_mux_peak:.4f} "
-        f"(searched kappa {KAPPA_RANGE[0]:g}..{KAPPA_RANGE[1]:g}, alpha = 0{_end(figures.mux_peak_inside)})",
+        f"(searched kappa {kappa[0]:.4g}..{kappa[1]:.4g}, alpha = 0{_end(figures.mux_peak_inside)})",
         f"  peak mu_y     {figures.muy_peak:.4f} at alpha = {np.degrees(figures.alpha_at_muy_peak):.3f} deg "
-        f"(searched alpha {ALPHA_RANGE_DEG[0]:g}..{ALPHA_RANGE_DEG[1]:g} deg, kappa = 0"
+        f"(searched alpha {np.degrees(alpha[0]):.4g}..{np.degrees(alpha[1]):.4g} deg, kappa = 0"
         f"{_end(figures.muy_peak_inside)})",
         f"defaulted       {len(tyre.defaulted)}: {', '.join(tyre.defaulted) or '-'}",
         f"warnings        {len(tyre.warnings)}",

@@ -94,9 +94,10 @@ def extrapolated_peaks(tyre: Tyre, data: Dataset) -> List[str]:
     """Where the fitted tyre's peak friction lies beyond what the data measured.
 
     The peak of |F_x|/F_z over kappa (at alpha = 0) and of |F_y|/F_z over alpha (at kappa = 0), at the nominal load,
-    speed and pressure (:func:`tyrekit.key_figures`), is set by the data only if its slip lies within the slips the
-    data hold: outside them, the peak, and the curve beyond the data, are the Magic Formula's extrapolation of the
-    slope and curvature it was fitted to (a peak at an end of the search: the curve rises all the way).
+    speed and pressure (:func:`tyrekit.key_figures`, which searches within the file's slip ranges), is set by the
+    data only if it lies inside the slips the data hold. A largest value at an end of the search (the curve still
+    rising there) or a peak outside the data is the Magic Formula's extrapolation of the slope and curvature it
+    was fitted to.
 
     Parameters
     ----------
@@ -108,7 +109,7 @@ def extrapolated_peaks(tyre: Tyre, data: Dataset) -> List[str]:
     Returns
     -------
     list of str
-        One sentence per peak outside the data's slip range of a force the data measure (none if both lie inside).
+        One sentence per such peak of a force the data measure (none if both peaks lie inside the data).
     """
     figures = key_figures(tyre)
     peaks = (
@@ -120,14 +121,21 @@ def extrapolated_peaks(tyre: Tyre, data: Dataset) -> List[str]:
         if force not in data or slip not in data:
             continue
         measured = data[slip][np.isfinite(data[slip]) & np.isfinite(data[force])]
-        if not measured.size or measured.min() <= at <= measured.max():
+        if not measured.size:
             continue
-        where = f"{at * scale:.3g}{unit}" + ("" if inside else f", {NO_PEAK}")
-        found.append(
-            f"the fitted peak |{name}|/F_z = {mu:.3g} (F_z = FNOMIN, {slip} {where}) lies outside the measured "
-            f"{slip} {measured.min() * scale:.3g} .. {measured.max() * scale:.3g}{unit}: it and the curve beyond "
-            "the data are extrapolated"
-        )
+        lo, hi = measured.min(), measured.max()
+        span = f"the measured {slip} {lo * scale:.3g} .. {hi * scale:.3g}{unit}"
+        if not inside:
+            found.append(
+                f"the fitted |{name}|/F_z still rises at the end of its search, {slip} {at * scale:.3g}{unit} "
+                f"({mu:.3g} at F_z = FNOMIN; {NO_PEAK}): its peak lies beyond {span}, and the curve there is "
+                "extrapolated"
+            )
+        elif not lo < at < hi:
+            found.append(
+                f"the fitted peak |{name}|/F_z = {mu:.3g} (F_z = FNOMIN, {slip} {at * scale:.3g}{unit}) lies at or "
+                f"beyond the edge of {span}: it and the curve beyond the data are extrapolated"
+            )
     return found
 
 
