@@ -401,13 +401,13 @@ def fit(
             )
         )
         summary, worst = assess(tyre, dataset, kappa_pure)
-        for sentence in extrapolated_peaks(tyre, dataset):
+        peaks = extrapolated_peaks(tyre, dataset)
+        for sentence in peaks:
             warnings.warn(sentence[0].upper() + sentence[1:], DataWarning, stacklevel=2)
-            notes.append(sentence)
         report = FitReport(
             metrics=metrics,
             stages=tuple(outcomes),
-            notes=tuple(notes) + dataset.notes,
+            notes=tuple(notes) + dataset.notes + tuple(peaks),
             summary=summary,
             worst=worst,
             levels=dataset.levels,
@@ -423,7 +423,7 @@ def fit(
             data=dataset,
             alpha_pure=chosen.alpha_pure,
             kappa_pure=kappa_pure,
-            notes=tuple(notes),
+            notes=tuple(notes) + tuple(peaks),
         )
 
 
