@@ -223,24 +223,16 @@ impl Lanes {
         self.test(self, |x, _| x.is_finite())
     }
 
-    /// sgn x in {-1, 0, +1} (docs/model.md#notation), as `sign::sgn`.
+    /// sgn x in {-1, 0, +1} (docs/model.md#notation): `sign::sgn` of every lane.
     #[inline(always)]
     pub fn sgn(self) -> Lanes {
-        self.map(|x| {
-            if x > 0.0 {
-                1.0
-            } else if x < 0.0 {
-                -1.0
-            } else {
-                0.0
-            }
-        })
+        self.map(crate::sign::sgn)
     }
 
-    /// sgn+ x: +1 for x >= 0, else -1 (docs/model.md#notation), as `sign::sgn_plus`.
+    /// sgn+ x: +1 for x >= 0, else -1 (docs/model.md#notation): `sign::sgn_plus` of every lane.
     #[inline(always)]
     pub fn sgn_plus(self) -> Lanes {
-        self.map(|x| if x >= 0.0 { 1.0 } else { -1.0 })
+        self.map(crate::sign::sgn_plus)
     }
 }
 
